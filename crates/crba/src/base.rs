@@ -206,42 +206,11 @@ mod tests {
         ]
     }
 
-    fn fixed_torques(model: &Model, state: &State, forces: &[ExternalForce]) -> JointVector {
-        let mut tau = JointVector::zeros();
-        inverse_dynamics(model, &mut Workspace::new(model), state, forces, &mut tau);
-        tau
-    }
-
-    fn moving_torques(
-        model: &Model,
-        state: &State,
-        base: &BaseMotion,
-        forces: &[ExternalForce],
-    ) -> JointVector {
-        let mut tau = JointVector::zeros();
-        let mut ws = Workspace::new(model);
-        inverse_dynamics_with_base(model, &mut ws, state, base, forces, &mut tau);
-        tau
-    }
-
     /// Torques of O(100) N m from two routes of different operation counts: ~1e-13 relative;
     /// 1e-11 (1 + max|tau|) leaves a margin of 100, far below the base terms (O(1..100) N m).
     fn assert_close(a: &JointVector, b: &JointVector, what: &str) {
         let (err, tol) = ((a - b).amax(), 1e-11 * (1.0 + b.amax()));
         assert!(err <= tol, "{what}: {err:e} N m > {tol:e}");
-    }
-
-    #[test]
-    fn fixed_base_motion_gives_exactly_the_fixed_pelvis_torques() {
-        let model = Model::default_model();
-        let mut rng = Lcg::new(21);
-        for _ in 0..10 {
-            let (state, forces) = (random_state(&mut rng), random_forces(&mut rng));
-            assert_eq!(
-                moving_torques(&model, &state, &BaseMotion::fixed(), &forces),
-                fixed_torques(&model, &state, &forces)
-            );
-        }
     }
 
     #[test]
@@ -381,62 +350,6 @@ mod tests {
             // T is O(100) J; the difference of three sums cancels to O(10) J: 1e-11 absolute.
             assert!((cross - expected).abs() < 1e-11, "{cross} vs {expected}");
             assert!(expected.abs() > 1.0);
-        }
-    }
-
-    #[test]
-    fn base_spin_about_the_l5_pv_flexion_axis_is_a_shift_of_axis_1() {
-        // Axis 1 turns about the pelvis z axis through the L5-PV centre, first in the chain: a
-        // pelvis turned by phi about z with rate w and acceleration wd (and translating with
-        // acceleration a) moves every segment as the fixed pelvis does with theta_1 + phi,
-        // theta_dot_1 + w, theta_ddot_1 + wd and gravity g - a: every base term at once, at
-        // large rates, against the fixed-pelvis terms alone.
-        let model = Model::default_model();
-        let mut rng = Lcg::new(25);
-        for _ in 0..10 {
-            let (state, forces) = (random_state(&mut rng), random_forces(&mut rng));
-            let (phi, w, wd) = (
-                2.0 * rng.symmetric(),
-                8.0 * rng.symmetric(),
-                80.0 * rng.symmetric(),
-            );
-            let (base, shifted) = spinedyn_samples::flexion_axis_spin(&state, [phi, w, wd], |r| {
-                random_vector3(&mut rng, r)
-            });
-            let reference = fixed_torques(
-                &model
-                    .with_gravity(model.gravity_m_s2() - base.acceleration_m_s2)
-                    .unwrap(),
-                &shifted,
-                &forces,
-            );
-            assert_close(
-                &moving_torques(&model, &state, &base, &forces),
-                &reference,
-                "spin about z",
-            );
-        }
-    }
-
-    #[test]
-    fn pure_linear_base_acceleration_equals_the_fixed_model_with_gravity_minus_acceleration() {
-        let model = Model::default_model();
-        let mut rng = Lcg::new(26);
-        for _ in 0..10 {
-            let (state, forces) = (random_state(&mut rng), random_forces(&mut rng));
-            let a = random_vector3(&mut rng, 8.0);
-            let base = BaseMotion {
-                position_m: random_vector3(&mut rng, 1.0),
-                acceleration_m_s2: a,
-                ..BaseMotion::fixed()
-            };
-            let heavy = model.with_gravity(model.gravity_m_s2() - a).unwrap();
-            let reference = fixed_torques(&heavy, &state, &forces);
-            assert_close(
-                &moving_torques(&model, &state, &base, &forces),
-                &reference,
-                "g - a",
-            );
         }
     }
 }

@@ -9,7 +9,7 @@ use dh_model::{
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use oracle_tests::backends::reference_backends;
 use oracle_tests::moving_base::{BaseTrajectory, WithBase, random_base, with_base_backends};
-use oracle_tests::states::{Rng, random_constrained_states, random_loads};
+use oracle_tests::states::{Rng, random_constrained_states, random_loads, random_states};
 
 /// Random states of every constellation with loads on TH, HD and L3.
 fn inputs(seed: u64) -> Vec<(Model, State, Vec<ExternalForce>)> {
@@ -43,8 +43,8 @@ fn relative(a: &JointVector, b: &JointVector) -> f64 {
 
 #[test]
 fn the_fixed_base_motion_is_the_fixed_pelvis_model() {
-    // At p = 0, R = I and no motion each backend is its fixed-pelvis self: the same numbers
-    // (Newton-Euler: bit for bit; bound 1e-15 relative, a few ulp, for any backend).
+    // At p = 0, R = I and no motion each backend is its fixed-pelvis self, bit for bit: every
+    // backend starts from exactly R = I, g and zero base terms (no tolerance).
     for (name, f) in with_base_backends() {
         for (model, state, forces) in inputs(10) {
             let tau = torques(f, &model, &state, &BaseMotion::fixed(), &forces);
@@ -54,8 +54,7 @@ fn the_fixed_base_motion_is_the_fixed_pelvis_model() {
                 .unwrap_or_else(|| panic!("{name} is not a reference backend"));
             let mut reference = JointVector::zeros();
             own.inverse_dynamics(&model, &state, &forces, &mut reference);
-            let d = relative(&tau, &reference);
-            assert!(d <= 1e-15, "{name}: {d:e}");
+            assert_eq!(tau, reference, "{name}");
         }
     }
 }
@@ -151,6 +150,32 @@ fn a_base_acceleration_is_the_fixed_model_with_gravity_minus_that_acceleration()
                 "{name} (R = I): {:e}",
                 relative(&a, &b)
             );
+        }
+    }
+}
+
+#[test]
+fn a_base_spin_about_the_l5_pv_flexion_axis_is_a_shift_of_axis_1() {
+    // Axis 1 turns about the pelvis z axis through the L5-PV centre, first in the chain: a
+    // pelvis turned by phi about z with rate w and acceleration wd (and translating with
+    // acceleration a) moves every segment as the fixed pelvis does with theta_1 + phi,
+    // theta_dot_1 + w, theta_ddot_1 + wd and gravity g - a (Featherstone, RBDA, Sec. 2.9):
+    // every velocity product of the base twist with theta_dot and with itself, at large
+    // rates, against the fixed-pelvis model alone. Round-off of two routes: 1e-13 relative.
+    let mut rng = Rng::new(50);
+    for (name, f) in with_base_backends() {
+        for state in random_states(51, 10) {
+            let forces = random_loads(&mut rng);
+            let spin = [rng.symmetric(2.0), rng.symmetric(8.0), rng.symmetric(80.0)];
+            let v3 = |r| Vector3::from_fn(|_, _| rng.symmetric(r));
+            let (base, shifted) = spinedyn_samples::flexion_axis_spin(&state, spin, v3);
+            let model = Model::default_model();
+            let heavy = model
+                .with_gravity(model.gravity_m_s2() - base.acceleration_m_s2)
+                .unwrap();
+            let a = torques(f, &model, &state, &base, &forces);
+            let b = torques(f, &heavy, &shifted, &BaseMotion::fixed(), &forces);
+            assert!(relative(&a, &b) < 1e-13, "{name}: {:e}", relative(&a, &b));
         }
     }
 }
