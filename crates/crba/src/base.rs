@@ -178,7 +178,7 @@ pub(crate) fn add_base_terms(
 mod tests {
     use super::*;
     use crate::test_support::{Lcg, random_joint_vector, random_load, random_vector3};
-    use crate::{coriolis_matrix, external_generalized_forces, gravity_forces, inverse_dynamics};
+    use crate::{coriolis_matrix, external_generalized_forces, gravity_forces};
     use crate::{inverse_dynamics_with_base, mass_matrix};
     use dh_model::{ExternalForce, ForwardKinematics, JointMatrix};
     use nalgebra::{Vector3, Vector6};
