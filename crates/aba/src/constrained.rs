@@ -250,74 +250,8 @@ fn check_dof(
 mod tests {
     use super::*;
     use crate::test_support::Lcg;
-    use dh_model::ReducedError;
-    use dh_model::{AxisMode, Constellation, ForwardKinematics, NUM_AXES};
-    use nalgebra::{Rotation3, Unit};
 
-    /// Closed form of a single free axis, every other axis fixed: the segments above it turn
-    /// as one rigid body about the fixed line u through the joint centre p, so
-    /// I_u φ̈ = τ + u . Σ_b (R(φ) r_b) x m_b g + u . (R(φ) x) x F, with
-    /// I_u = Σ_b u^T I_b u + m_b |u x r_b|² (parallel axes), r_b the neutral COM relative to p,
-    /// x the neutral load point relative to p, R(φ) the rotation about u (no velocity term:
-    /// a body about a fixed axis).
-    fn pendulum(model: &Model, axis: usize, phi: f64, tau: f64, load: &ExternalForce) -> f64 {
-        let k = axis / 3;
-        let u = [Vector3::z(), Vector3::x(), Vector3::y()][axis % 3];
-        let mut joint = [Vector3::zeros(); NUM_SEGMENTS];
-        for b in 1..NUM_SEGMENTS {
-            joint[b] = joint[b - 1] + model.segment(b - 1).superior_joint_m();
-        }
-        let rot = Rotation3::from_axis_angle(&Unit::new_normalize(u), phi);
-        let (mut inertia, mut torque) = (0.0, tau);
-        for b in k..NUM_SEGMENTS {
-            let s = model.segment(b);
-            let r = joint[b] + s.com_m() - joint[k];
-            inertia +=
-                u.dot(&(s.inertia_com_kg_m2() * u)) + s.mass_kg() * u.cross(&r).norm_squared();
-            torque += u.dot(&(rot * r).cross(&(model.gravity_m_s2() * s.mass_kg())));
-        }
-        let x = joint[load.segment] + load.point_m - joint[k];
-        torque / inertia + u.dot(&(rot * x).cross(&load.force_n)) / inertia
-    }
-
-    #[test]
-    fn single_free_axis_moves_as_the_closed_form_pendulum() {
-        let base = Model::default_model();
-        let push = ExternalForce::force(
-            12,
-            Vector3::new(0.1, 0.05, 0.0),
-            Vector3::new(3.0, -10.0, 7.0),
-        );
-        // L5-PV FE (the whole trunk), C7-TH LB (neck and head), HD-C2 RT (no gravity torque).
-        for axis in [0, 20, 37] {
-            let mut modes = [AxisMode::Fixed; NUM_AXES];
-            modes[axis] = AxisMode::Free;
-            let model = base.with_modes(&modes).unwrap();
-            let mut ws = Workspace::new(&model);
-            // Torques on the fixed axes must not matter.
-            let tau = JointVector::from_fn(|i, _| if i == axis { 4.0 } else { 50.0 + i as f64 });
-            for (phi, phi_dot) in [(0.0, 0.0), (0.4, 1.5), (-0.7, -3.0)] {
-                let mut acc = [0.0];
-                constrained_forward_dynamics(
-                    &model,
-                    &mut ws,
-                    &[phi],
-                    &[phi_dot],
-                    &tau,
-                    &[push],
-                    &mut acc,
-                )
-                .unwrap();
-                let expected = pendulum(&model, axis, phi, 4.0, &push);
-                // A quotient of sums of a few dozen products: rounding, ~1e-14 relative.
-                assert!(
-                    (acc[0] - expected).abs() < 1e-10 * expected.abs().max(1.0),
-                    "axis {axis} at {phi}: {} vs {expected}",
-                    acc[0]
-                );
-            }
-        }
-    }
+    use dh_model::{Constellation, ForwardKinematics};
 
     #[test]
     fn reduced_mass_matrix_gives_the_kinetic_energy_of_the_dh_chain() {
@@ -357,34 +291,5 @@ mod tests {
             );
             assert!(m.clone().cholesky().is_some());
         }
-    }
-
-    #[test]
-    fn reduced_functions_check_their_arguments_before_computing() {
-        // The checks themselves are tested in dh_model::reduced; here, that both entry points
-        // apply them to the right arguments.
-        let (model, tau) = (Model::default_model(), JointVector::zeros());
-        let mut ws = Workspace::new(&model);
-        let (q, mut acc) = ([0.0; 6], [0.0; 7]);
-        let err = constrained_forward_dynamics(&model, &mut ws, &q, &q, &tau, &[], &mut acc);
-        let want = ReducedError::DofLength {
-            name: "theta_dof_ddot",
-            len: 7,
-            n_dof: 6,
-        };
-        assert_eq!(err, Err(AbaError::Reduced(want)));
-        let err = reduced_mass_matrix(&model, &mut ws, &q, &mut DMatrix::zeros(6, 5));
-        assert!(
-            err.unwrap_err()
-                .to_string()
-                .contains("`m_reduced` is 6 x 5")
-        );
-        let planar = model.with_constellation(Constellation::PlanarFe);
-        let err = reduced_mass_matrix(&planar, &mut ws, &[0.0; 2], &mut DMatrix::zeros(2, 2));
-        let want = ReducedError::WorkspaceMismatch {
-            workspace: 6,
-            model: 2,
-        };
-        assert_eq!(err, Err(AbaError::Reduced(want)));
     }
 }

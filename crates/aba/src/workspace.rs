@@ -134,11 +134,15 @@ mod tests {
     use dh_model::Constellation;
 
     #[test]
-    fn a_workspace_knows_its_model() {
+    fn a_workspace_knows_its_segments_and_its_constellation() {
+        // aba's workspace holds the constraint map as well as the bodies: of the five named
+        // constellations only the model's own (the paper's) matches.
         let model = Model::default_model();
         let ws = Workspace::new(&model);
-        assert!(ws.is_for(&model));
+        for c in Constellation::ALL {
+            let other = model.with_constellation(c);
+            assert_eq!(ws.is_for(&other), c == Constellation::Paper, "{}", c.as_str());
+        }
         assert!(!ws.is_for(&model.scaled(1.1, 1.0)));
-        assert!(!ws.is_for(&model.with_constellation(Constellation::PlanarFe)));
     }
 }

@@ -23,7 +23,7 @@ pub const PEAK_COLUMNS: [&str; 4] = ["C7-TH FE", "C7-TH LB", "L5-PV FE", "L5-PV 
 /// the cervical pair first as in Table 3 (axes 19, 21, 1, 3 of the paper).
 pub fn peak_axes() -> [usize; 4] {
     static AXES: std::sync::LazyLock<[usize; 4]> = std::sync::LazyLock::new(|| {
-        let key = dh_model::ConstraintMap::new(&dh_model::constraints::paper_modes()).key_axes();
+        let key = dh_model::ConstraintMap::new(&dh_model::Constellation::Paper.modes()).key_axes();
         [key[2], key[3], key[0], key[1]]
     });
     *AXES

@@ -196,9 +196,9 @@ mod tests {
     use crate::{
         coriolis_matrix, external_generalized_forces, gravity_forces, inverse_dynamics, mass_matrix,
     };
-    use dh_model::ReducedError;
-    use dh_model::{AxisMode, Constellation, NUM_SEGMENTS, State};
-    use nalgebra::{DVector, Rotation3, Unit, Vector3};
+
+    use dh_model::{AxisMode, Constellation, State};
+    use nalgebra::DVector;
 
     fn random_forces(rng: &mut Lcg) -> [ExternalForce; 2] {
         [
@@ -336,79 +336,6 @@ mod tests {
         }
     }
 
-    /// Closed form of a single free axis, every other axis fixed at zero: the segments above
-    /// the axis turn as one rigid body about a fixed line through the joint centre p, so
-    /// I_a phi_dd = tau + u . sum_b (R(phi) r_b) x m_b g + u . (R(phi) (x - p)) x F, with
-    /// I_a = sum_b u^T I_b u + m_b |u x r_b|^2 (parallel-axis theorem), r_b the neutral COM
-    /// relative to p, x the neutral point of the force F, and R(phi) the rotation about u.
-    fn pendulum_acceleration(
-        model: &Model,
-        axis: usize,
-        phi: f64,
-        tau: f64,
-        load: &ExternalForce,
-    ) -> f64 {
-        let k = axis / 3;
-        let u = [Vector3::z(), Vector3::x(), Vector3::y()][axis % 3];
-        let mut joint = [Vector3::zeros(); NUM_SEGMENTS];
-        for b in 1..NUM_SEGMENTS {
-            joint[b] = joint[b - 1] + model.segment(b - 1).superior_joint_m();
-        }
-        let rot = Rotation3::from_axis_angle(&Unit::new_normalize(u), phi);
-        let (mut inertia, mut torque) = (0.0, tau);
-        for b in k..NUM_SEGMENTS {
-            let seg = model.segment(b);
-            let r = joint[b] + seg.com_m() - joint[k];
-            inertia +=
-                u.dot(&(seg.inertia_com_kg_m2() * u)) + seg.mass_kg() * u.cross(&r).norm_squared();
-            torque += u.dot(&(rot * r).cross(&(model.gravity_m_s2() * seg.mass_kg())));
-        }
-        if load.segment >= k {
-            let x = joint[load.segment] + load.point_m - joint[k];
-            torque += u.dot(&(rot * x).cross(&load.force_n));
-        }
-        torque / inertia
-    }
-
-    #[test]
-    fn single_free_axis_moves_as_the_closed_form_pendulum() {
-        let base = Model::default_model();
-        let push = ExternalForce::force(
-            12,
-            Vector3::new(0.1, 0.05, 0.0),
-            Vector3::new(3.0, -10.0, 7.0),
-        );
-        // L5-PV FE (whole trunk, gravity acting), C7-TH LB (neck and head), HD-C2 RT (head
-        // about the vertical: no gravity torque about it).
-        for axis in [0, 20, 37] {
-            let mut modes = [AxisMode::Fixed; NUM_AXES];
-            modes[axis] = AxisMode::Free;
-            let model = base.with_modes(&modes).unwrap();
-            let mut ws = Workspace::new(&model);
-            let tau = JointVector::from_fn(|i, _| if i == axis { 4.0 } else { 100.0 + i as f64 });
-            let mut acc = [0.0];
-            for (phi, phi_dot) in [(0.0, 0.0), (0.4, 1.5), (-0.7, -3.0)] {
-                constrained_forward_dynamics(
-                    &model,
-                    &mut ws,
-                    &[phi],
-                    &[phi_dot],
-                    &tau,
-                    &[push],
-                    &mut acc,
-                )
-                .unwrap();
-                let expected = pendulum_acceleration(&model, axis, phi, 4.0, &push);
-                // One quotient of sums of a few dozen products: rounding only, ~1e-14 relative.
-                assert!(
-                    (acc[0] - expected).abs() < 1e-10 * expected.abs().max(1.0),
-                    "axis {axis} at {phi}: {} vs {expected}",
-                    acc[0]
-                );
-            }
-        }
-    }
-
     #[test]
     fn reduced_mass_matrix_equals_s_transpose_m_s() {
         let model = Model::default_model();
@@ -422,34 +349,5 @@ mod tests {
         let reference = s.transpose() * DMatrix::from_column_slice(39, 39, m.as_slice()) * s;
         // Same products summed in another order: rounding only.
         assert!((&reduced - &reference).abs().max() < 1e-12 * reference.abs().max());
-    }
-
-    #[test]
-    fn reduced_functions_check_their_arguments_before_computing() {
-        // The checks themselves are tested in dh_model::reduced; here, that both entry points
-        // apply them to the right arguments.
-        let (model, tau) = (Model::default_model(), JointVector::zeros());
-        let mut ws = Workspace::new(&model);
-        let (q, mut acc) = ([0.0; 6], [0.0; 7]);
-        let err = constrained_forward_dynamics(&model, &mut ws, &q, &q, &tau, &[], &mut acc);
-        let want = ReducedError::DofLength {
-            name: "theta_dof_ddot",
-            len: 7,
-            n_dof: 6,
-        };
-        assert_eq!(err, Err(want));
-        let err = reduced_mass_matrix(&model, &mut ws, &q, &mut DMatrix::zeros(6, 5));
-        assert!(
-            err.unwrap_err()
-                .to_string()
-                .contains("`m_reduced` is 6 x 5")
-        );
-        let planar = model.with_constellation(Constellation::PlanarFe);
-        let err = reduced_mass_matrix(&planar, &mut ws, &[0.0; 2], &mut DMatrix::zeros(2, 2));
-        let want = ReducedError::WorkspaceMismatch {
-            workspace: 6,
-            model: 2,
-        };
-        assert_eq!(err, Err(want));
     }
 }

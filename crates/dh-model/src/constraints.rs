@@ -26,37 +26,6 @@ impl AxisMode {
     }
 }
 
-/// Table 1 of the paper as exact fractions, axis by axis (empty for the six DOF axes).
-pub const PAPER_RATIO_TEXT: [&str; NUM_AXES] = [
-    "", "", "", // L5-PV: DOF
-    "16/17", "2", "2", // L4-L5
-    "15/17", "2", "8/3", // L3-L4
-    "14/17", "2", "2", // L2-L3
-    "12/17", "2", "2", // L1-L2
-    "12/17", "2", "8/3", // TH-L1
-    "", "", "", // C7-TH: DOF
-    "17/9", "3", "7/4", // C6-C7
-    "20/9", "7/2", "2", // C5-C6
-    "20/9", "7/2", "11/4", // C4-C5
-    "15/9", "7/2", "11/4", // C3-C4
-    "10/9", "3/2", "10/4", // C2-C3
-    "20/9", "20", "5/4", // HD-C2
-];
-
-/// The paper's constellation: axes 1-3 and 19-21 free, the others following them by Table 1.
-pub fn paper_modes() -> [AxisMode; NUM_AXES] {
-    std::array::from_fn(|i| {
-        let text = PAPER_RATIO_TEXT[i];
-        if text.is_empty() {
-            AxisMode::Free
-        } else {
-            let master = if i < 18 { i % 3 } else { 18 + i % 3 };
-            let ratio = crate::spec::parse_fraction(text).expect("Table 1 fractions parse");
-            AxisMode::Constrained { master, ratio }
-        }
-    })
-}
-
 /// The constant map from the DOF angles to the 39 axis angles.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ConstraintMap {
@@ -174,7 +143,7 @@ mod tests {
 
     #[test]
     fn paper_constellation_has_six_dof_and_table1_sums() {
-        let map = ConstraintMap::new(&paper_modes());
+        let map = ConstraintMap::new(&crate::Constellation::Paper.modes());
         assert_eq!(map.dof_axes(), &[0, 1, 2, 18, 19, 20]);
         // Column sums of S are the region ratios of the notes: 86/17, 11, 37/3, 111/9, 36, 14.
         let expected = [86.0 / 17.0, 11.0, 37.0 / 3.0, 111.0 / 9.0, 36.0, 14.0];
@@ -186,7 +155,7 @@ mod tests {
 
     #[test]
     fn projection_is_s_transpose() {
-        let map = ConstraintMap::new(&paper_modes());
+        let map = ConstraintMap::new(&crate::Constellation::Paper.modes());
         let tau = JointVector::from_fn(|i, _| (i as f64 * 0.37).sin());
         let direct = map.s().transpose() * DVector::from_column_slice(tau.as_slice());
         assert!((map.project(&tau) - direct).abs().max() < 1e-14);

@@ -143,19 +143,27 @@ impl Constellation {
 
     /// The 39 modes of this constellation.
     pub fn modes(self) -> [AxisMode; NUM_AXES] {
-        let paper = crate::constraints::paper_modes();
+        let paper = paper_model();
         std::array::from_fn(|i| {
             let motion = Motion::of_axis(i);
             match self {
-                Constellation::Paper => paper[i],
+                Constellation::Paper => paper.axis(i).mode(),
                 Constellation::AllFree => AxisMode::Free,
                 Constellation::FixedCervical if i >= 18 => AxisMode::Fixed,
                 Constellation::PlanarFe if motion != Motion::FE => AxisMode::Fixed,
                 Constellation::NoAxialRotation if motion == Motion::RT => AxisMode::Fixed,
-                _ => paper[i],
+                _ => paper.axis(i).mode(),
             }
         })
     }
+}
+
+/// The paper's model, parsed once from [`DEFAULT_MODEL_TOML`]: its axes in the paper's
+/// constellation hold the one transcription of Table 1 (theta_i = ratio theta_master, the
+/// ratios as exact fractions) that every named constellation takes its ratios from.
+fn paper_model() -> &'static Model {
+    static PAPER: std::sync::LazyLock<Model> = std::sync::LazyLock::new(Model::default_model);
+    &PAPER
 }
 
 impl Model {
@@ -385,14 +393,11 @@ impl Model {
     /// A copy with a named constellation.
     pub fn with_constellation(&self, c: Constellation) -> Model {
         let mut spec = self.to_spec();
-        let paper = crate::constraints::PAPER_RATIO_TEXT;
-        for (i, (a, m)) in spec.axes.iter_mut().zip(c.modes()).enumerate() {
+        let paper = paper_model().to_spec();
+        for ((a, m), table_1) in spec.axes.iter_mut().zip(c.modes()).zip(paper.axes) {
             a.mode = m.as_str().to_string();
             (a.master, a.ratio) = match m {
-                AxisMode::Constrained { master, .. } => (
-                    Some(master as i64 + 1),
-                    Some(RatioSpec::Text(paper[i].to_string())),
-                ),
+                AxisMode::Constrained { master, .. } => (Some(master as i64 + 1), table_1.ratio),
                 _ => (None, None),
             };
         }

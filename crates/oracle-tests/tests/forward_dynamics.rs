@@ -4,7 +4,11 @@
 //! trip), Pinocchio's `aba` on the exported exact URDF and MuJoCo's `mj_forward` (qacc) on the
 //! exported MJCF. Each test is named after its identity and prints the worst value observed.
 
-use dh_model::{BaseMotion, JointVector, Model, State};
+use dh_model::{
+    AxisMode, BaseMotion, Constellation, ExternalForce, JointVector, Model, NUM_AXES, NUM_SEGMENTS,
+    ReducedError, State,
+};
+use nalgebra::{DMatrix, Rotation3, Unit, Vector3};
 use oracle_tests::moving_base::random_bases;
 use oracle_tests::states::{Rng, random_constrained_states, random_loads, random_states};
 use oracle_tests::{Batch, Exported, Quantity, Sample, max_abs_diff};
@@ -233,4 +237,131 @@ fn aba_matches_pinocchio_aba_and_mujoco_mj_forward() {
         println!("aba vs {}: qdd {worst:.2e} relative", which.id());
         assert!(worst <= 1e-9, "{}: {worst:e}", which.id());
     }
+}
+
+/// Closed form of a single free axis, every other axis fixed: the segments above it turn as
+/// one rigid body about the fixed line u through the joint centre p, so
+/// I_u phi_dd = tau + u . sum_b (R(phi) r_b) x m_b g + u . (R(phi) x) x F, with
+/// I_u = sum_b u^T I_b u + m_b |u x r_b|^2 (parallel-axis theorem), r_b the neutral COM
+/// relative to p, x the neutral point of the force F relative to p, and R(phi) the rotation
+/// about u (no velocity term: a body about a fixed axis).
+fn pendulum_acceleration(
+    model: &Model,
+    axis: usize,
+    phi: f64,
+    tau: f64,
+    load: &ExternalForce,
+) -> f64 {
+    let k = axis / 3;
+    let u = [Vector3::z(), Vector3::x(), Vector3::y()][axis % 3];
+    let mut joint = [Vector3::zeros(); NUM_SEGMENTS];
+    for b in 1..NUM_SEGMENTS {
+        joint[b] = joint[b - 1] + model.segment(b - 1).superior_joint_m();
+    }
+    let rot = Rotation3::from_axis_angle(&Unit::new_normalize(u), phi);
+    let (mut inertia, mut torque) = (0.0, tau);
+    for b in k..NUM_SEGMENTS {
+        let seg = model.segment(b);
+        let r = joint[b] + seg.com_m() - joint[k];
+        inertia +=
+            u.dot(&(seg.inertia_com_kg_m2() * u)) + seg.mass_kg() * u.cross(&r).norm_squared();
+        torque += u.dot(&(rot * r).cross(&(model.gravity_m_s2() * seg.mass_kg())));
+    }
+    if load.segment >= k {
+        let x = joint[load.segment] + load.point_m - joint[k];
+        torque += u.dot(&(rot * x).cross(&load.force_n));
+    }
+    torque / inertia
+}
+
+/// A backend's constrained forward dynamics with a fresh workspace:
+/// (model, theta_dof, theta_dot_dof, tau, loads, theta_dof_ddot out).
+type ConstrainedFd = fn(&Model, &[f64], &[f64], &JointVector, &[ExternalForce], &mut [f64]);
+
+/// `$backend::constrained_forward_dynamics` as a [`ConstrainedFd`] (panics on error).
+macro_rules! constrained_fd {
+    ($backend:ident) => {
+        |model, q, qd, tau, loads, out| {
+            let mut ws = $backend::Workspace::new(model);
+            $backend::constrained_forward_dynamics(model, &mut ws, q, qd, tau, loads, out)
+                .unwrap_or_else(|e| panic!("{e}"))
+        }
+    };
+}
+
+#[test]
+fn a_single_free_axis_moves_as_the_closed_form_pendulum() {
+    // Both O(n) aba and crba's Cholesky of S^T M S, one axis free: L5-PV FE (the whole trunk,
+    // gravity acting), C7-TH LB (neck and head), HD-C2 RT (the head about the vertical: no
+    // gravity torque about it), at rest and moving. The torques on the fixed axes must not
+    // matter. A quotient of sums of a few dozen products: rounding, ~1e-14 relative; bound
+    // 1e-10 of max(1, |phi_dd|).
+    let backends: [(&str, ConstrainedFd); 2] = [
+        ("aba", constrained_fd!(aba)),
+        ("crba", constrained_fd!(crba)),
+    ];
+    let push = ExternalForce::force(
+        12,
+        Vector3::new(0.1, 0.05, 0.0),
+        Vector3::new(3.0, -10.0, 7.0),
+    );
+    for (name, fd) in backends {
+        for axis in [0, 20, 37] {
+            let mut modes = [AxisMode::Fixed; NUM_AXES];
+            modes[axis] = AxisMode::Free;
+            let model = Model::default_model().with_modes(&modes).unwrap();
+            let tau = JointVector::from_fn(|i, _| if i == axis { 4.0 } else { 50.0 + i as f64 });
+            for (phi, phi_dot) in [(0.0, 0.0), (0.4, 1.5), (-0.7, -3.0)] {
+                let mut acc = [0.0];
+                fd(&model, &[phi], &[phi_dot], &tau, &[push], &mut acc);
+                let expected = pendulum_acceleration(&model, axis, phi, 4.0, &push);
+                let err = (acc[0] - expected).abs();
+                assert!(
+                    err < 1e-10 * expected.abs().max(1.0),
+                    "{name}, axis {axis} at {phi}: {} vs {expected}",
+                    acc[0]
+                );
+            }
+        }
+    }
+}
+
+/// Asserts that `$backend`'s two reduced entry points apply dh_model::reduced's checks to
+/// the right arguments; `$wrap` maps a ReducedError into the backend's error type.
+macro_rules! assert_reduced_checks {
+    ($backend:ident, $wrap:expr) => {{
+        let (model, tau) = (Model::default_model(), JointVector::zeros());
+        let mut ws = $backend::Workspace::new(&model);
+        let (q, mut acc) = ([0.0; 6], [0.0; 7]);
+        let err =
+            $backend::constrained_forward_dynamics(&model, &mut ws, &q, &q, &tau, &[], &mut acc);
+        let want = ReducedError::DofLength {
+            name: "theta_dof_ddot",
+            len: 7,
+            n_dof: 6,
+        };
+        assert_eq!(err, Err($wrap(want)));
+        let err = $backend::reduced_mass_matrix(&model, &mut ws, &q, &mut DMatrix::zeros(6, 5));
+        assert!(
+            err.unwrap_err()
+                .to_string()
+                .contains("`m_reduced` is 6 x 5")
+        );
+        let planar = model.with_constellation(Constellation::PlanarFe);
+        let err =
+            $backend::reduced_mass_matrix(&planar, &mut ws, &[0.0; 2], &mut DMatrix::zeros(2, 2));
+        let want = ReducedError::WorkspaceMismatch {
+            workspace: 6,
+            model: 2,
+        };
+        assert_eq!(err, Err($wrap(want)));
+    }};
+}
+
+#[test]
+fn the_reduced_functions_check_their_arguments_before_computing() {
+    // The checks themselves are tested in dh_model::reduced; here, that both backends' entry
+    // points apply them to the right arguments, each with its own error type.
+    assert_reduced_checks!(aba, aba::AbaError::Reduced);
+    assert_reduced_checks!(crba, std::convert::identity);
 }
