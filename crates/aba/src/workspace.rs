@@ -141,7 +141,12 @@ mod tests {
         let ws = Workspace::new(&model);
         for c in Constellation::ALL {
             let other = model.with_constellation(c);
-            assert_eq!(ws.is_for(&other), c == Constellation::Paper, "{}", c.as_str());
+            assert_eq!(
+                ws.is_for(&other),
+                c == Constellation::Paper,
+                "{}",
+                c.as_str()
+            );
         }
         assert!(!ws.is_for(&model.scaled(1.1, 1.0)));
     }
