@@ -131,20 +131,6 @@ impl<'a> Batch<'a> {
         Ok(self)
     }
 
-    /// Adds the script-built chain of another `model` as backend `id` (`engine`:
-    /// `pinocchio` or `mujoco`), for several models in one batch.
-    pub fn chain_as(&mut self, model: &Model, engine: &str, id: &str) -> &mut Self {
-        self.oracles.push(Oracle::File(Box::new(BackendSpec {
-            id: id.to_string(),
-            engine: engine.to_string(),
-            chain: Some(Chain::of_model(model)),
-            r_file_from_model: IDENTITY,
-            r_link_from_segment: IDENTITY,
-            ..BackendSpec::default()
-        })));
-        self
-    }
-
     /// Adds samples.
     pub fn samples(&mut self, samples: impl IntoIterator<Item = Sample>) -> &mut Self {
         self.samples.extend(samples);

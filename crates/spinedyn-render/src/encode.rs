@@ -1,6 +1,4 @@
-//! Indexed frames to PNG and GIF bytes, and their atomic writing (`spinedyn_io::write_file`).
-
-use std::path::Path;
+//! Indexed frames to PNG and GIF bytes (written to disk by [`crate::animate::write_bytes`]).
 
 use crate::error::Result;
 use crate::palette::Palette;
@@ -20,14 +18,6 @@ pub fn png_bytes(frame: &Framebuffer, palette: &Palette) -> Result<Vec<u8>> {
         w.finish()?;
     }
     Ok(out)
-}
-
-/// Writes one frame as a PNG file, atomically.
-pub fn write_png(path: &Path, frame: &Framebuffer, palette: &Palette) -> Result<()> {
-    Ok(spinedyn_io::atomic::write_file(
-        path,
-        &png_bytes(frame, palette)?,
-    )?)
 }
 
 /// An animated GIF being assembled in memory: one global colour table (the palette),
