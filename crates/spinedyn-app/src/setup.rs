@@ -10,7 +10,9 @@ use perturbed_sitting::pipeline::PipelineOptions;
 use perturbed_sitting::platform::PlatformVariability;
 
 use analyses::Backend;
+use analyses::grid::DofGrid;
 use analyses::monte_carlo::FactorDistribution;
+use analyses::singularity::{RowScaling, SingularityOptions};
 
 use crate::error::{AppError, Result};
 
@@ -95,6 +97,55 @@ pub fn experiment_config(settings: &ExperimentSettings) -> Result<ExperimentConf
     Ok(cfg)
 }
 
+/// Appendix B's options as `singularity --tolerance --scaled` (Python `tolerance=`, `scaled=`)
+/// give them: the user's rank tolerance, and the rows of J* scaled by the neutral vertex
+/// distances when `scaled` ([`RowScaling::neutral_vertex_distance`]), else plain.
+pub fn singularity_options(
+    model: &Model,
+    tolerance: Option<f64>,
+    scaled: bool,
+) -> SingularityOptions {
+    SingularityOptions {
+        user_tolerance: tolerance,
+        scaling: match scaled {
+            true => RowScaling::neutral_vertex_distance(model),
+            false => RowScaling::Plain,
+        },
+        ..SingularityOptions::default()
+    }
+}
+
+/// The DOF angles (rad) of every sample of `trials`, trial after trial: the configurations
+/// that Appendix B analyses and whose extremes bound its grid.
+pub fn dof_samples(model: &Model, trials: &[(String, analyses::Trial)]) -> Vec<Vec<f64>> {
+    trials
+        .iter()
+        .flat_map(|(_, t)| t.dof_angles(model))
+        .collect()
+}
+
+/// The grid between the observed extremes of `samples` at `spacing_deg` of region rotation
+/// (`singularity --spacing-deg`, Python `spacing_deg=`; [`analyses::grid::region_grid`]).
+///
+/// # Errors
+/// [`AppError::Mismatch`] when `spacing_deg` is not positive and finite; the grid's own errors.
+pub fn observed_region_grid(
+    model: &Model,
+    samples: &[Vec<f64>],
+    spacing_deg: f64,
+) -> Result<DofGrid> {
+    if !(spacing_deg > 0.0 && spacing_deg.is_finite()) {
+        return Err(AppError::Mismatch(format!(
+            "`--spacing-deg` (Python `spacing_deg`) must be positive and finite, got {spacing_deg}"
+        )));
+    }
+    Ok(analyses::grid::region_grid(
+        model,
+        samples,
+        spacing_deg.to_radians(),
+    )?)
+}
+
 /// Region half-ranges of the wide singularity sweep (`singularity --wide`; deg of
 /// whole-region rotation): lumbar FE, RT, LB, cervical FE, RT, LB.
 pub const WIDE_REGION_DEG: [f64; 6] = [30.0, 30.0, 30.0, 45.0, 45.0, 30.0];
@@ -167,6 +218,19 @@ mod tests {
             (120, 2, 7)
         );
         assert!(cfg.platform.is_some());
+    }
+
+    #[test]
+    fn a_grid_spacing_that_is_not_positive_and_finite_is_refused_naming_it() {
+        let model = Model::default_model();
+        let samples = vec![vec![0.0; 6], vec![0.1; 6]];
+        for bad in [0.0, -5.0, f64::NAN, f64::INFINITY] {
+            let err = observed_region_grid(&model, &samples, bad).unwrap_err();
+            assert!(matches!(err, AppError::Mismatch(_)), "{bad}: {err}");
+            assert!(err.to_string().contains("`--spacing-deg`"), "{err}");
+        }
+        let grid = observed_region_grid(&model, &samples, 5.0).unwrap();
+        assert!(!grid.is_empty());
     }
 
     #[test]

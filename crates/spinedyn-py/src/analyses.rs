@@ -6,18 +6,18 @@
 
 use std::path::PathBuf;
 
-use analyses::grid::{region_grid, wide_region_grid};
-use analyses::singularity::{RowScaling, SingularityOptions};
+use analyses::grid::wide_region_grid;
 use analyses::{MonteCarloOptions, SensitivityOptions, analyze_grid, analyze_samples};
 use dh_model::Model;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::setup::{
-    WIDE_REGION_DEG, parse_distribution, per_sample_backends, subject_model,
+    WIDE_REGION_DEG, dof_samples, observed_region_grid, parse_distribution, per_sample_backends,
+    singularity_options, subject_model,
 };
 use spinedyn_app::{TrialFiles, analysis_trials};
 
-use crate::error::{MismatchError, app_error, lib_error};
+use crate::error::{app_error, lib_error};
 use crate::model::PyModel;
 
 /// A serde value as Python objects (through JSON).
@@ -63,15 +63,7 @@ pub fn singularity<'py>(
         force: forces,
         directions_deg: directions,
     };
-    let opts = SingularityOptions {
-        user_tolerance: tolerance,
-        scaling: if scaled {
-            RowScaling::neutral_vertex_distance(&model)
-        } else {
-            RowScaling::Plain
-        },
-        ..SingularityOptions::default()
-    };
+    let opts = singularity_options(&model, tolerance, scaled);
     let run = || -> PyResult<_> {
         let trials = analysis_trials(
             &model,
@@ -79,21 +71,12 @@ pub fn singularity<'py>(
             &perturbed_sitting::perturbation::DIRECTIONS_DEG,
         )
         .map_err(lib_error)?;
-        let samples: Vec<Vec<f64>> = trials
-            .iter()
-            .flat_map(|(_, t)| t.dof_angles(&model))
-            .collect();
+        let samples = dof_samples(&model, &trials);
         let per_sample = analyze_samples(&model, &samples, &opts).map_err(lib_error)?;
         let on_grid = match grid {
             false => None,
-            true if !(spacing_deg > 0.0 && spacing_deg.is_finite()) => {
-                return Err(MismatchError::new_err(format!(
-                    "spacing_deg must be positive, got {spacing_deg}"
-                )));
-            }
             true => {
-                let g =
-                    region_grid(&model, &samples, spacing_deg.to_radians()).map_err(lib_error)?;
+                let g = observed_region_grid(&model, &samples, spacing_deg).map_err(app_error)?;
                 Some(analyze_grid(&model, &g, &opts).map_err(lib_error)?)
             }
         };

@@ -6,14 +6,14 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use analyses::grid::{region_grid, wide_region_grid};
-use analyses::singularity::{RowScaling, SingularityOptions, SingularityReport};
+use analyses::grid::wide_region_grid;
+use analyses::singularity::{SingularityOptions, SingularityReport};
 use analyses::{Progress, analyze_grid, analyze_samples, bundle};
 use spinedyn_io::atomic::StagedTree;
 
 use crate::cli::SingularityArgs;
 
-use spinedyn_app::setup::WIDE_REGION_DEG;
+use spinedyn_app::setup::{self, WIDE_REGION_DEG};
 
 /// Options with a progress bar of `len` configurations (none with `--quiet`).
 fn with_bar(
@@ -45,19 +45,8 @@ pub fn run(model_file: &super::ModelSource, args: &SingularityArgs) -> anyhow::R
     let model = super::load_model(model_file)?;
     let directions = perturbed_sitting::perturbation::DIRECTIONS_DEG;
     let trials = spinedyn_app::analysis_trials(&model, &args.source.files(), &directions)?;
-    let samples: Vec<Vec<f64>> = trials
-        .iter()
-        .flat_map(|(_, t)| t.dof_angles(&model))
-        .collect();
-    let scaling = match args.scaled {
-        true => RowScaling::neutral_vertex_distance(&model),
-        false => RowScaling::Plain,
-    };
-    let opts = SingularityOptions {
-        user_tolerance: args.tolerance,
-        scaling,
-        ..SingularityOptions::default()
-    };
+    let samples = setup::dof_samples(&model, &trials);
+    let opts = setup::singularity_options(&model, args.tolerance, args.scaled);
     let tree = StagedTree::new(&args.out)?;
     let dir = tree.dir(".")?;
     let t0 = Instant::now();
@@ -72,10 +61,7 @@ pub fn run(model_file: &super::ModelSource, args: &SingularityArgs) -> anyhow::R
     );
     let mut grids = Vec::new();
     if !args.no_grid {
-        if !(args.spacing_deg > 0.0 && args.spacing_deg.is_finite()) {
-            anyhow::bail!("--spacing-deg must be positive");
-        }
-        let grid = region_grid(&model, &samples, args.spacing_deg.to_radians())?;
+        let grid = setup::observed_region_grid(&model, &samples, args.spacing_deg)?;
         let title = format!(
             "grid between the observed extremes, {} deg spacing of region rotation",
             args.spacing_deg
