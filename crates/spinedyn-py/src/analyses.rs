@@ -8,32 +8,21 @@ use std::path::PathBuf;
 
 use analyses::grid::wide_region_grid;
 use analyses::{MonteCarloOptions, SensitivityOptions, analyze_grid, analyze_samples};
-use dh_model::Model;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::setup::{
     WIDE_REGION_DEG, dof_samples, observed_region_grid, parse_distribution, per_sample_backends,
-    singularity_options, subject_model,
+    singularity_options,
 };
 use spinedyn_app::{TrialFiles, analysis_trials};
 
 use crate::error::{app_error, lib_error};
-use crate::model::PyModel;
+use crate::model::{PyModel, subject_model_arg};
 
 /// A serde value as Python objects (through JSON).
 fn json<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
     let text = serde_json::to_string(value).map_err(crate::error::rust_error)?;
     py.import("json")?.call_method1("loads", (text,))
-}
-
-/// The model of `model` (default: the paper's) scaled to the subject when both are given.
-fn subject(
-    model: Option<PyRef<'_, PyModel>>,
-    height_m: Option<f64>,
-    mass: Option<f64>,
-) -> PyResult<Model> {
-    let base = model.map_or_else(Model::default_model, |m| (*m.model).clone());
-    subject_model(base, height_m, mass).map_err(app_error)
 }
 
 /// Appendix B: the reduced head Jacobian J* = J_39 S on every sample of the trials (the
@@ -57,7 +46,7 @@ pub fn singularity<'py>(
     height_m: Option<f64>,
     body_mass_kg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let model = subject(model, height_m, body_mass_kg)?;
+    let model = subject_model_arg(model, height_m, body_mass_kg)?;
     let files = TrialFiles {
         kinematics,
         force: forces,
@@ -118,7 +107,7 @@ pub fn sensitivity<'py>(
     height_m: Option<f64>,
     body_mass_kg: Option<f64>,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
-    let model = subject(model, height_m, body_mass_kg)?;
+    let model = subject_model_arg(model, height_m, body_mass_kg)?;
     let dist = parse_distribution(distribution).map_err(app_error)?;
     if let Some(n) = monte_carlo {
         analyses::monte_carlo::check_sample_count(n).map_err(lib_error)?;

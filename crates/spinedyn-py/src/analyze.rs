@@ -6,7 +6,6 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use dh_model::Model;
 use perturbed_sitting::pipeline::PipelineOptions;
 use pyo3::prelude::*;
 use spinedyn_app::trial_input::{Align, Frames, parse_cutoff, parse_lab_up, parse_range};
@@ -16,7 +15,7 @@ use crate::arrays::{ArrayIn, vector3};
 use crate::backend::parse;
 use crate::error::{MismatchError, app_error};
 use crate::markers::PyMarkers;
-use crate::model::PyModel;
+use crate::model::{PyModel, subject_model_arg};
 use crate::trial::PyAnalyzedTrial;
 
 /// A recording argument: a path, or a `Markers` object from `read_markers`.
@@ -204,9 +203,7 @@ pub fn analyze<'py>(
         options: pipeline_options(cutoff.as_ref(), ik, max_gap, pelvis)?,
     };
     let backends = backend_list(backends)?;
-    let base = model.map_or_else(Model::default_model, |m| (*m.model).clone());
-    let model =
-        spinedyn_app::setup::subject_model(base, height_m, body_mass_kg).map_err(app_error)?;
+    let model = subject_model_arg(model, height_m, body_mass_kg)?;
     let given = GivenRecordings {
         markers: recording.as_deref(),
         static_trial: static_recording.as_deref(),

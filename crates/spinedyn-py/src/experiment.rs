@@ -11,14 +11,14 @@ use perturbed_sitting::markers_io;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::analyzed::pelvis_row;
-use spinedyn_app::setup::{ExperimentSettings, experiment_config, subject_model};
+use spinedyn_app::setup::{ExperimentSettings, experiment_config};
 use spinedyn_io::atomic::StagedTree;
 
 use crate::analyze::choice;
 use crate::arrays::{joint_output, output, row_major};
 use crate::error::{app_error, lib_error};
 use crate::markers::PyMarkers;
-use crate::model::PyModel;
+use crate::model::{PyModel, subject_model_arg};
 
 /// A simulated experiment (`spinedyn.simulate`): its configuration, the marker panels, the
 /// static trial and every trial with its ground truth.
@@ -170,8 +170,7 @@ pub fn simulate(
         },
     };
     let cfg = experiment_config(&settings).map_err(app_error)?;
-    let base = model.map_or_else(Model::default_model, |m| (*m.model).clone());
-    let model = subject_model(base, height_m, body_mass_kg).map_err(app_error)?;
+    let model = subject_model_arg(model, height_m, body_mass_kg)?;
     let sim = py.detach(|| {
         perturbed_sitting::experiment::simulate(&model, &cfg, &|| {}).map_err(lib_error)
     })?;

@@ -17,7 +17,7 @@ use crate::arrays::{
 };
 use crate::backend::{parse, torques};
 use crate::derivatives::{derivative_batch, forward_batch};
-use crate::error::{fail, rust_error, write_error};
+use crate::error::{app_error, fail, rust_error, write_error};
 use crate::loads::{SegmentArg, joint_load_dict, read_loads};
 use crate::parallel::map_samples;
 use crate::pelvis::read_pelvis;
@@ -33,6 +33,18 @@ use crate::pelvis::read_pelvis;
 pub struct PyModel {
     /// The model (shared by the clones the batch threads see).
     pub model: Arc<Model>,
+}
+
+/// The `model=` argument (default: the paper's model) scaled to a subject of `height_m` and
+/// `body_mass_kg` when both are given, as `--model --height --mass` do
+/// ([`spinedyn_app::setup::subject_model`]).
+pub fn subject_model_arg(
+    model: Option<PyRef<'_, PyModel>>,
+    height_m: Option<f64>,
+    body_mass_kg: Option<f64>,
+) -> PyResult<Model> {
+    let base = model.map_or_else(Model::default_model, |m| (*m.model).clone());
+    spinedyn_app::setup::subject_model(base, height_m, body_mass_kg).map_err(app_error)
 }
 
 impl PyModel {
