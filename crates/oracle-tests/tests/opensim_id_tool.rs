@@ -153,9 +153,9 @@ fn id_tool_with_a_moving_pelvis_matches_spinedyn_inverse_pelvis() {
     let model = dh_model::Model::default_model();
     let (n, dt) = (1001, 0.002);
     let time: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-    let dof = [0usize, 1, 2, 18, 19, 20];
+    let map = model.constraints();
     let scale = 5.0 / 30.0; // smooth_trajectory's amplitudes reach 30 deg
-    let expand = |v: &JointVector| model.constraints().expand(&dof.map(|i| scale * v[i]));
+    let expand = |v: &JointVector| map.expand((scale * map.dof_of(v)).as_slice());
     let states: Vec<dh_model::State> = smooth_trajectory(41, n, dt)
         .iter()
         .map(|s| {

@@ -26,7 +26,9 @@ fn main() {
             let map = panel_map(&s.panels);
             let exp = experiment::analyze(&model, s, &map, &|| {}).unwrap();
             for t in &exp.trials {
-                let p: Vec<String> = [0, 2, 18, 20]
+                let p: Vec<String> = model
+                    .constraints()
+                    .key_axes()
                     .iter()
                     .map(|&a| format!("{:.2}", t.recovery.percent_of_peak(a)))
                     .collect();
