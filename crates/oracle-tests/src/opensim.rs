@@ -93,6 +93,27 @@ pub fn model_check(osim: &Path) -> Result<ModelCheck> {
     )
 }
 
+/// The exported model's coordinates in OpenSim's order: the six pelvis coordinates, then those
+/// of the free and constrained `axes` ([`osim_export::coordinate_axes`]).
+fn coordinate_names(axes: &[usize]) -> Vec<String> {
+    let pelvis = osim_export::PELVIS_COORDINATES
+        .iter()
+        .map(|s| s.to_string());
+    pelvis
+        .chain(axes.iter().map(|&i| osim_export::coordinate_name(i)))
+        .collect()
+}
+
+/// Splits a row of OpenSim values in [`coordinate_names`] order into the six pelvis values
+/// and the 39-vector of the axes (fixed axes, which have no coordinate, 0).
+fn split_row(axes: &[usize], row: &[f64]) -> ([f64; 6], JointVector) {
+    let mut v = JointVector::zeros();
+    for (&i, x) in axes.iter().zip(&row[6..]) {
+        v[i] = *x;
+    }
+    (std::array::from_fn(|j| row[j]), v)
+}
+
 /// OpenSim's `InverseDynamicsSolver` on `states` of the exported `osim` of `model` with the
 /// pelvis fixed (its six coordinates zero): the generalized force of every coordinate, as a
 /// 39-vector (fixed axes, which have no coordinate, are 0). `enforce_constraints` false
@@ -129,10 +150,6 @@ pub fn id_solver_with_base(
             .chain(axes.iter().map(|&i| v[i]))
             .collect::<Vec<f64>>()
     };
-    let names = osim_export::PELVIS_COORDINATES
-        .iter()
-        .map(|s| s.to_string())
-        .chain(axes.iter().map(|&i| osim_export::coordinate_name(i)));
     let rows = |f: &dyn Fn(&osim_export::PelvisCoordinates, &State) -> Vec<f64>| {
         pelvis
             .iter()
@@ -143,7 +160,7 @@ pub fn id_solver_with_base(
     let request = json!({
         "model": osim,
         "enforce_constraints": enforce_constraints,
-        "coordinates": names.collect::<Vec<_>>(),
+        "coordinates": coordinate_names(&axes),
         "q": rows(&|p, s| row(&p.q, &s.theta)),
         "u": rows(&|p, s| row(&p.u, &s.theta_dot)),
         "udot": rows(&|p, s| row(&p.u_dot, &s.theta_ddot)),
@@ -157,11 +174,8 @@ pub fn id_solver_with_base(
         .tau
         .iter()
         .map(|row| {
-            let mut v = JointVector::zeros();
-            for (&i, x) in axes.iter().zip(&row[6..]) {
-                v[i] = *x;
-            }
-            (v, std::array::from_fn(|j| row[j]))
+            let (pelvis, v) = split_row(&axes, row);
+            (v, pelvis)
         })
         .unzip())
 }
@@ -176,28 +190,15 @@ pub fn forward_at_rest(
     lock_pelvis: bool,
 ) -> Result<([f64; 6], JointVector)> {
     let axes = osim_export::coordinate_axes(model);
-    let pelvis = osim_export::PELVIS_COORDINATES.map(String::from);
-    let names: Vec<String> = pelvis
-        .iter()
-        .cloned()
-        .chain(axes.iter().map(|&i| osim_export::coordinate_name(i)))
-        .collect();
-    let locked: Vec<String> = if lock_pelvis {
-        pelvis.to_vec()
-    } else {
-        Vec::new()
-    };
+    let names = coordinate_names(&axes);
+    let locked = if lock_pelvis { &names[..6] } else { &[] };
     let request = json!({ "model": osim, "locked": locked, "coordinates": names });
     #[derive(Deserialize)]
     struct Udot {
         udot: Vec<f64>,
     }
     let r: Udot = parse(run_osim("forward", request)?, "forward")?;
-    let mut theta_ddot = JointVector::zeros();
-    for (&i, x) in axes.iter().zip(&r.udot[6..]) {
-        theta_ddot[i] = *x;
-    }
-    Ok((std::array::from_fn(|j| r.udot[j]), theta_ddot))
+    Ok(split_row(&axes, &r.udot))
 }
 
 /// A table read back by OpenSim (`TimeSeriesTable`).

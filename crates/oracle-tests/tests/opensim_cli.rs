@@ -183,11 +183,6 @@ fn export_mot(k: &str, flag: &str, file: &str, o: &str) -> anyhow::Result<std::p
     spinedyn(&["export", "mot", "--kinematics", k, flag, file, "--out", o])
 }
 
-/// `spinedyn export mot --kinematics K --pelvis P --out O`.
-fn export_mot_with_pelvis(k: &str, p: &str, o: &str) -> anyhow::Result<std::process::ExitCode> {
-    export_mot(k, "--pelvis", p, o)
-}
-
 /// `export mot --pelvis P.csv` writes the free joint's coordinates: a turn about the superior
 /// axis at 0.4 rad/s is `pelvis_rotation` = 0.4 t (OpenSim's y is the model's superior x), the
 /// anterior travel `pelvis_tx` = 0.5 t (OpenSim's x is anterior), the rest zero.
@@ -198,7 +193,7 @@ fn export_mot_writes_the_pelvis_as_the_free_joints_coordinates() {
     let p = write_pelvis(&tmp, "p.csv", 20, 0.4, false);
     let out = tmp.path().join("out");
     let o = out.to_str().unwrap();
-    export_mot_with_pelvis(&k, &p, o).unwrap();
+    export_mot(&k, "--pelvis", &p, o).unwrap();
     let mot = std::fs::read_to_string(out.join("coordinates.mot")).unwrap();
     let mut lines = mot.lines().skip_while(|l| *l != "endheader").skip(1);
     let labels: Vec<&str> = lines.next().unwrap().split('\t').collect();
@@ -227,10 +222,10 @@ fn a_bad_pelvis_file_is_refused_before_anything_is_written() {
     let out = tmp.path().join("out");
     let o = out.to_str().unwrap();
     let short = write_pelvis(&tmp, "short.csv", 10, 0.4, false);
-    let e = export_mot_with_pelvis(&k, &short, o).unwrap_err();
+    let e = export_mot(&k, "--pelvis", &short, o).unwrap_err();
     assert!(format!("{e:#}").contains("short.csv"), "{e:#}");
     let lying = write_pelvis(&tmp, "lying.csv", 20, 0.0, true);
-    let e = export_mot_with_pelvis(&k, &lying, o).unwrap_err();
+    let e = export_mot(&k, "--pelvis", &lying, o).unwrap_err();
     let msg = format!("{e:#}");
     assert!(
         msg.contains("lying.csv") && msg.contains("pelvis_list"),
