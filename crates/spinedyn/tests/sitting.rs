@@ -429,18 +429,8 @@ fn analyze_pelvis_moving_recovers_a_platform_trials_ground_truth() {
     let dir = tempfile::tempdir().unwrap();
     let sim = dir.path().join("sim");
     let s = |p: &Path| p.to_str().unwrap().to_string();
-    let out = spinedyn(&[
-        "simulate",
-        "--paradigm",
-        "platform",
-        "--directions",
-        "45,270",
-        "--trials",
-        "1",
-        "--out",
-        &s(&sim),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    // 500 samples: simulate's default, the paper's 5 s.
+    simulate(&sim, &["--paradigm", "platform"], ["45,270", "1", "500"]);
     for name in ["dir045_trial1", "dir270_trial1"] {
         let trial = sim.join(name);
         let analyze = |pelvis: &str| {
@@ -465,7 +455,7 @@ fn analyze_pelvis_moving_recovers_a_platform_trials_ground_truth() {
         };
         let truth = csv_rows(&trial.join("torques-truth.csv"));
         let peak = |axis: usize| truth.iter().map(|r| r[axis + 1].abs()).fold(0.0, f64::max);
-        let key = [0usize, 2, 18, 20];
+        let key = dh_model::Model::default_model().constraints().key_axes();
         let largest = key.iter().map(|&a| peak(a)).fold(0.0, f64::max);
         let loaded: Vec<usize> = key
             .into_iter()
