@@ -374,12 +374,10 @@ pub fn analyze_trial(
     // trial; empty for a push: the fixed pelvis).
     let known = (!t.sim.base.is_empty()).then_some(&t.sim.base[..]);
     let base = analyzed.base.as_deref().or(known);
-    let backends =
-        run_backends_with_base(model, &analyzed.states, forces, dt, base).map_err(|e| {
-            ExperimentError::Backend {
-                trial: name.clone(),
-                message: e.to_string(),
-            }
+    let backends = run_backends_with_base(model, &analyzed.states, forces, dt, base, &Backend::ALL)
+        .map_err(|e| ExperimentError::Backend {
+            trial: name.clone(),
+            message: e.to_string(),
         })?;
     let ne = backends
         .tau(Backend::Ne)

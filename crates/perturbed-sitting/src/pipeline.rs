@@ -545,18 +545,20 @@ pub fn run_backends(
     spinedyn_backends::run_all(&Backend::ALL, model, &trial)
 }
 
-/// As [`run_backends`], with the pelvis motion of each sample when the pelvis moves
-/// ([`Trial::with_base`]; every backend then takes it in its own formulation).
+/// As [`run_backends`] on the chosen `backends` (in their order), with the pelvis motion of
+/// each sample when the pelvis moves ([`Trial::with_base`]; every backend then takes it in its
+/// own formulation).
 pub fn run_backends_with_base(
     model: &Model,
     states: &[State],
     forces: Vec<Vec<ExternalForce>>,
     dt_s: f64,
     base: Option<&[BaseMotion]>,
+    backends: &[Backend],
 ) -> Result<Runs, lagrange::LagrangeError> {
     let mut trial = Trial::from_states(states, dt_s, forces);
     if let Some(b) = base {
         trial = trial.with_base(b.to_vec());
     }
-    spinedyn_backends::run_all(&Backend::ALL, model, &trial)
+    spinedyn_backends::run_all(backends, model, &trial)
 }
