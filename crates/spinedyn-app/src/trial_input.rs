@@ -6,7 +6,7 @@
 use nalgebra::{Matrix3, Vector3};
 use perturbed_sitting::markers::{Body, MarkerData};
 use perturbed_sitting::pipeline::{Named, PanelMap, iliac_spines};
-use perturbed_sitting::static_pose::world_from_lab_facing;
+use perturbed_sitting::static_pose::{auto_world_from_lab, world_from_lab_facing};
 
 use crate::error::{AppError, Result};
 
@@ -235,18 +235,18 @@ pub fn auto_alignment(
         None => static_up(stat, map)?,
     };
     let spines_named = map.asis.is_some() && map.psis.is_some();
-    let (forward, route) = if spines_named && !thorax {
+    let (w, route) = if spines_named && !thorax {
         let spines = iliac_spines(stat, map, "--align auto")?;
-        let [l, r] = spines.asis_left_right;
-        ((l + r) / 2.0 - spines.mid_psis, AlignRoute::IliacSpines)
+        (auto_world_from_lab(&spines, &up), AlignRoute::IliacSpines)
     } else {
-        (thorax_forward(stat, map, panels)?, AlignRoute::Thorax)
+        let forward = thorax_forward(stat, map, panels)?;
+        (world_from_lab_facing(&forward, &up), AlignRoute::Thorax)
     };
     let what = match route {
         AlignRoute::IliacSpines => "the pelvis (mid-PSIS to mid-ASIS)",
         AlignRoute::Thorax => "the thorax (back markers to front markers)",
     };
-    let w = world_from_lab_facing(&forward, &up).ok_or_else(|| {
+    let w = w.ok_or_else(|| {
         AppError::Mismatch(format!(
             "{}: --align auto: {what} points along the lab's up axis {:?}: is --lab-up right?",
             stat.name,
