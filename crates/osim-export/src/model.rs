@@ -248,8 +248,8 @@ fn joint(model: &Model, k: usize, out: &mut String) {
     let _ = writeln!(out, "        </{kind}>");
 }
 
-/// The parent socket of joint k and the `<frames>` element that defines it: ground itself
-/// for L5-PV, else an offset frame on body k-1 at its superior joint centre.
+/// The parent socket of joint k and the `<frames>` element that defines it: the pelvis body
+/// itself for L5-PV, else an offset frame on body k-1 at its superior joint centre.
 fn parent_frame(model: &Model, k: usize) -> (String, String) {
     if k == 0 {
         return (format!("/bodyset/{PELVIS_BODY}"), String::new());

@@ -14,7 +14,7 @@ use perturbed_sitting::markers::MarkerData;
 use perturbed_sitting::markers_io::{self, ChannelForces};
 use perturbed_sitting::pipeline::{self, Named, PanelMap, PipelineOptions};
 use serde::Serialize;
-use spinedyn_backends::{Agreement, Backend, Runs, Trial};
+use spinedyn_backends::{Agreement, Backend, Runs};
 use spinedyn_io::atomic::StagedTree;
 
 use crate::error::{AppError, Result};
@@ -376,9 +376,11 @@ impl AnalyzedTrial {
         backends: &[Backend],
     ) -> Result<AnalyzedTrial> {
         if backends.is_empty() {
-            return Err(AppError::Mismatch(
-                "no backend to run: name at least one of ne, lagrange, lagrange-exact, crba".into(),
-            ));
+            let names: Vec<&str> = Backend::ALL.iter().map(|b| b.name()).collect();
+            return Err(AppError::Mismatch(format!(
+                "no backend to run: name at least one of {}",
+                names.join(", ")
+            )));
         }
         let p = prepare(inputs, given)?;
         let w = pipeline::world_from_lab(&p.map);
@@ -408,13 +410,11 @@ impl AnalyzedTrial {
         let dt = dh_model::differentiate::uniform_step(&kinematics.time_s)
             .map_err(|e| AppError::Mismatch(format!("{source}: {e}")))?;
         let loads = th_loads(&force_n, moment_n_m.as_deref(), &point);
-        let mut trial = Trial::from_states(&kinematics.states, dt, loads);
-        if let Some(base) = &kinematics.base {
-            trial = trial.with_base(base.clone());
-        }
-        let backends = spinedyn_backends::selection(backends.iter().copied());
-        let runs = spinedyn_backends::run_all(&backends, model, &trial)
-            .map_err(|e| AppError::Backend(e.to_string()))?;
+        let chosen = spinedyn_backends::selection(backends.iter().copied());
+        let base = kinematics.base.as_deref();
+        let runs =
+            pipeline::run_backends_with_base(model, &kinematics.states, loads, dt, base, &chosen)
+                .map_err(|e| AppError::Backend(e.to_string()))?;
         let recovery = recovery_of(truth.as_ref(), &runs, kinematics.states.len())?;
         let warnings = [p.warnings, fit_warnings(&kinematics.fit_rms_m)].concat();
         let files = input_files(&[
@@ -632,10 +632,6 @@ fn write_pelvis(tree: &StagedTree, time_s: &[f64], base: &[BaseMotion]) -> Resul
     tree.write("pelvis.csv", |w| spinedyn_io::write_pelvis(w, time_s, base))?;
     Ok(())
 }
-
-/// One pelvis motion as the 19 values after `time` of a pelvis CSV row
-/// ([`spinedyn_io::pelvis_row`]).
-pub use spinedyn_io::pelvis_row;
 
 /// `  recovery RMS error, % of peak: L5-PV FE 1.10, LB 0.90; C7-TH FE 2.50, LB 3.20` over
 /// the key axes (the joint named once per run of its axes).

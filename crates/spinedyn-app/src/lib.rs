@@ -11,6 +11,8 @@
 //!   figures, per-trial files);
 //! - [`analyzed`] - one measured trial analyzed ([`AnalyzedTrial`]: kinematics, runs keyed by
 //!   backend, optional recovery against a ground truth);
+//! - [`model_report`] - what `spinedyn model show`, `check` and `scale` print about a model
+//!   (summary line, text tables, JSON);
 //! - [`report`] - `report.html`: one self-contained page of a result or trial folder;
 //! - [`setup`] - the model scaled to a subject and the experiment's configuration, checked;
 //! - [`trials`] - the trials of the singularity and sensitivity analyses;

@@ -10,7 +10,7 @@ use perturbed_sitting::experiment::{MeasuredTrial, SimulatedExperiment};
 use perturbed_sitting::markers_io;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use spinedyn_app::analyzed::pelvis_row;
+use spinedyn_io::pelvis_row;
 use spinedyn_app::setup::{ExperimentSettings, experiment_config};
 use spinedyn_io::atomic::StagedTree;
 

@@ -9,7 +9,7 @@ use dh_model::{JointVector, Model, NUM_AXES};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::AnalyzedTrial;
-use spinedyn_app::analyzed::pelvis_row;
+use spinedyn_io::pelvis_row;
 use spinedyn_backends::Backend;
 use spinedyn_io::atomic::StagedTree;
 

@@ -561,7 +561,8 @@ pub enum ExportCommand {
 /// `spinedyn export mot`.
 #[derive(Debug, Args)]
 pub struct MotArgs {
-    /// A trial folder of `spinedyn simulate` (its kinematics-truth.csv and force.csv).
+    /// A trial folder of `spinedyn simulate` (its kinematics-truth.csv and force.csv, and its
+    /// pelvis.csv when present).
     #[arg(long, value_name = "DIR", conflicts_with_all = ["kinematics", "force"])]
     pub trial: Option<PathBuf>,
     /// Kinematics CSV (`time,theta<i>...`: the model's DOF axes or all 39; s, rad).
