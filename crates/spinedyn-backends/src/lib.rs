@@ -18,4 +18,6 @@ pub mod stats;
 
 pub use agreement::{Agreement, PairAgreement};
 pub use registry::{Backend, UnknownBackend};
-pub use run::{BackendRun, Extra, Runs, Trial, joint_load_row, run, run_all, selection};
+pub use run::{
+    BackendRun, Extra, Runs, Trial, joint_load_row, lagrange_paper_torques, run, run_all, selection,
+};

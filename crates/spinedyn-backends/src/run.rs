@@ -289,17 +289,18 @@ fn run_ne(model: &Model, trial: &Trial) -> (Vec<JointVector>, Extra) {
     (tau, Extra::JointLoads(loads))
 }
 
-/// The paper-mode Lagrangian torques and the energies of every sample.
-fn run_lagrange_paper(
+/// The paper-mode Lagrangian torques (N m, Eq. A1 by central differences over the trial's
+/// grid) of every sample, fixed or moving pelvis; `ws` is left made for `model`.
+fn lagrange_paper_torques_in(
     model: &Model,
+    ws: &mut lagrange::Workspace,
     trial: &Trial,
-) -> Result<(Vec<JointVector>, Extra), lagrange::LagrangeError> {
-    let mut ws = lagrange::Workspace::new(model);
+) -> Result<Vec<JointVector>, lagrange::LagrangeError> {
     let mut tau = vec![JointVector::zeros(); trial.len()];
     if trial.base.is_empty() {
         lagrange::inverse_dynamics_paper(
             model,
-            &mut ws,
+            ws,
             &trial.theta,
             &trial.theta_dot,
             trial.dt_s,
@@ -314,8 +315,30 @@ fn run_lagrange_paper(
             forces: &trial.forces,
             base: &trial.base,
         };
-        lagrange::inverse_dynamics_paper_with_base(model, &mut ws, &trajectory, &mut tau)?;
+        lagrange::inverse_dynamics_paper_with_base(model, ws, &trajectory, &mut tau)?;
     }
+    Ok(tau)
+}
+
+/// The paper-mode Lagrangian torques of every sample of `trial`, without the energies that
+/// [`run`] adds (for callers that want the torques alone).
+///
+/// # Errors
+/// The Lagrangian's own ([`lagrange::LagrangeError`]: too few samples, a bad step).
+pub fn lagrange_paper_torques(
+    model: &Model,
+    trial: &Trial,
+) -> Result<Vec<JointVector>, lagrange::LagrangeError> {
+    lagrange_paper_torques_in(model, &mut lagrange::Workspace::new(model), trial)
+}
+
+/// The paper-mode Lagrangian torques and the energies of every sample.
+fn run_lagrange_paper(
+    model: &Model,
+    trial: &Trial,
+) -> Result<(Vec<JointVector>, Extra), lagrange::LagrangeError> {
+    let mut ws = lagrange::Workspace::new(model);
+    let tau = lagrange_paper_torques_in(model, &mut ws, trial)?;
     let (mut kinetic_j, mut potential_j) = (
         Vec::with_capacity(trial.len()),
         Vec::with_capacity(trial.len()),

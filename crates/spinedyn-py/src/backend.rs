@@ -1,7 +1,7 @@
 //! The inverse dynamics backends behind `Model.inverse_dynamics(..., backend=...)` (Eq. 2):
 //! per-sample backends run the samples of a [`Trial`] in parallel ([`crate::parallel`]); the
 //! paper-mode Lagrangian differentiates over the trajectory and runs in order
-//! ([`spinedyn_backends::run`]).
+//! ([`spinedyn_backends::lagrange_paper_torques`]).
 
 use dh_model::{InverseDynamics, JointVector, Model};
 use pyo3::PyResult;
@@ -44,9 +44,7 @@ pub fn torques(
             );
         }
         Backend::Lagrange => {
-            spinedyn_backends::run(backend, model, trial)
-                .map_err(|e| e.to_string())?
-                .tau
+            spinedyn_backends::lagrange_paper_torques(model, trial).map_err(|e| e.to_string())?
         }
     })
 }
