@@ -65,6 +65,15 @@ pub fn stage_report(tree: &StagedTree, model: &Model, shown: &Path) -> Result<()
     Ok(())
 }
 
+/// Writes `report.html` into the staged folder `tree` ([`stage_report`], named by its final
+/// path `shown`), then puts the folder in place as a whole: the last step of every command
+/// and binding that writes a result or trial folder.
+pub fn commit_with_report(tree: StagedTree, model: &Model, shown: &Path) -> Result<()> {
+    stage_report(&tree, model, shown)?;
+    tree.commit()?;
+    Ok(())
+}
+
 /// The HTML document around `body`.
 fn page(title: &str, body: &str) -> String {
     format!(

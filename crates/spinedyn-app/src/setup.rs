@@ -97,6 +97,18 @@ pub fn experiment_config(settings: &ExperimentSettings) -> Result<ExperimentConf
     Ok(cfg)
 }
 
+/// The pipeline settings that `simulate` (and Python's `spinedyn.simulate`) store with a
+/// simulated experiment: exact IK and no filter, the defaults otherwise; `analyze
+/// --experiment` applies them to the stored markers.
+pub fn simulated_pipeline() -> PipelineOptions {
+    PipelineOptions {
+        exact_ik: true,
+        cutoff_hz: None,
+        auto_cutoff: false,
+        ..PipelineOptions::default()
+    }
+}
+
 /// Appendix B's options as `singularity --tolerance --scaled` (Python `tolerance=`, `scaled=`)
 /// give them: the user's rank tolerance, and the rows of J* scaled by the neutral vertex
 /// distances when `scaled` ([`RowScaling::neutral_vertex_distance`]), else plain.

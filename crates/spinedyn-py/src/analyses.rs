@@ -16,14 +16,9 @@ use spinedyn_app::setup::{
 };
 use spinedyn_app::{TrialFiles, analysis_trials};
 
+use crate::arrays::json_value;
 use crate::error::{app_error, lib_error};
 use crate::model::{PyModel, subject_model_arg};
-
-/// A serde value as Python objects (through JSON).
-fn json<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
-    let text = serde_json::to_string(value).map_err(crate::error::rust_error)?;
-    py.import("json")?.call_method1("loads", (text,))
-}
 
 /// Appendix B: the reduced head Jacobian J* = J_39 S on every sample of the trials (the
 /// kinematics files, else the simulated trials of `directions`, default all eight), on a grid
@@ -80,9 +75,9 @@ pub fn singularity<'py>(
     };
     let (per_sample, on_grid, wide) = py.detach(run)?;
     let d = PyDict::new(py);
-    d.set_item("samples", json(py, &per_sample)?)?;
-    d.set_item("grid", on_grid.map(|g| json(py, &g)).transpose()?)?;
-    d.set_item("wide", wide.map(|g| json(py, &g)).transpose()?)?;
+    d.set_item("samples", json_value(py, &per_sample)?)?;
+    d.set_item("grid", on_grid.map(|g| json_value(py, &g)).transpose()?)?;
+    d.set_item("wide", wide.map(|g| json_value(py, &g)).transpose()?)?;
     Ok(d)
 }
 
@@ -149,8 +144,8 @@ pub fn sensitivity<'py>(
         .map(|(name, table3, mc)| {
             let d = PyDict::new(py);
             d.set_item("name", name)?;
-            d.set_item("table3", json(py, &table3)?)?;
-            d.set_item("monte_carlo", mc.map(|m| json(py, &m)).transpose()?)?;
+            d.set_item("table3", json_value(py, &table3)?)?;
+            d.set_item("monte_carlo", mc.map(|m| json_value(py, &m)).transpose()?)?;
             Ok(d)
         })
         .collect()

@@ -21,7 +21,7 @@ use crate::trial::PyAnalyzedTrial;
 /// A recording argument: a path, or a `Markers` object from `read_markers`.
 #[derive(FromPyObject)]
 pub enum RecordingArg<'py> {
-    /// A `Markers` object (not read again).
+    /// A `Markers` object (not parsed again; the file is still hashed for `summary.json`).
     Read(PyRef<'py, PyMarkers>),
     /// A path to a C3D, TRC or marker CSV file.
     Path(PathBuf),

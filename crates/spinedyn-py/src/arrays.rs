@@ -174,3 +174,13 @@ pub fn joint_output<'py>(
     let data: Vec<f64> = items.iter().flat_map(|v| v.iter().copied()).collect();
     output(py, single, &[NUM_AXES], data)
 }
+
+/// A serde value as Python objects (dicts, lists, floats, strings) through JSON, as the
+/// command line's JSON files hold it.
+pub fn json_value<'py>(
+    py: Python<'py>,
+    value: &impl serde::Serialize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let text = serde_json::to_string(value).map_err(crate::error::rust_error)?;
+    py.import("json")?.call_method1("loads", (text,))
+}

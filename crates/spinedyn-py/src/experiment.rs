@@ -10,12 +10,12 @@ use perturbed_sitting::experiment::{MeasuredTrial, SimulatedExperiment};
 use perturbed_sitting::markers_io;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use spinedyn_io::pelvis_row;
 use spinedyn_app::setup::{ExperimentSettings, experiment_config};
 use spinedyn_io::atomic::StagedTree;
+use spinedyn_io::pelvis_row;
 
 use crate::analyze::choice;
-use crate::arrays::{joint_output, output, row_major};
+use crate::arrays::{joint_output, json_value, output, row_major};
 use crate::error::{app_error, lib_error};
 use crate::markers::PyMarkers;
 use crate::model::{PyModel, subject_model_arg};
@@ -86,11 +86,11 @@ impl PyExperiment {
     /// The configuration (the folder's `experiment.json`, as a dict).
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(&self.sim.config).map_err(crate::error::rust_error)?;
-        py.import("json")?.call_method1("loads", (text,))
+        json_value(py, &self.sim.config)
     }
 
-    /// The marker panels: a dict PV, TH, HD -> marker names (the folder's `panels.toml`).
+    /// The marker panels: a list of (panel, marker names) pairs, PV, TH, HD (the folder's
+    /// `panels.toml`).
     #[getter]
     fn panels(&self) -> Vec<(String, Vec<String>)> {
         let map = perturbed_sitting::experiment::panel_map(&self.sim.panels);
@@ -127,9 +127,7 @@ impl PyExperiment {
             let tree = StagedTree::new(&out).map_err(lib_error)?;
             spinedyn_app::storage::write_simulated(&tree, &self.model, &self.sim)
                 .map_err(app_error)?;
-            spinedyn_app::report::stage_report(&tree, &self.model, &out).map_err(app_error)?;
-            tree.commit().map_err(lib_error)?;
-            Ok(())
+            spinedyn_app::report::commit_with_report(tree, &self.model, &out).map_err(app_error)
         })
     }
 
@@ -163,11 +161,7 @@ pub fn simulate(
         samples,
         noise_mm,
         platform: choice("paradigm", paradigm, &["push", "platform"])? == 1,
-        // `spinedyn simulate`: exact IK and no filter in the stored pipeline settings.
-        pipeline: perturbed_sitting::pipeline::PipelineOptions {
-            cutoff_hz: None,
-            ..Default::default()
-        },
+        pipeline: spinedyn_app::setup::simulated_pipeline(),
     };
     let cfg = experiment_config(&settings).map_err(app_error)?;
     let model = subject_model_arg(model, height_m, body_mass_kg)?;

@@ -13,7 +13,7 @@ use crate::error::InputFileError;
 
 /// A marker recording: labels, frame rate, time (s), points (m, NaN where missing), the C3D
 /// analog channels and force platforms. Made by `read_markers`; `analyze` takes it in place of
-/// the path (the file is not read again).
+/// the path (the file is not parsed again; it is still hashed for `summary.json`).
 #[pyclass(name = "Markers", module = "spinedyn", frozen)]
 pub struct PyMarkers {
     /// The recording.

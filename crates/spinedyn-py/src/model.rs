@@ -13,7 +13,7 @@ use spinedyn_backends::Trial;
 use spinedyn_io::JointLoadRow;
 
 use crate::arrays::{
-    ArrayIn, Stack, joint_output, joint_vectors, output, read_flat, row_major, vector3,
+    ArrayIn, Stack, joint_output, joint_vectors, json_value, output, read_flat, row_major, vector3,
 };
 use crate::backend::{parse, torques};
 use crate::derivatives::{derivative_batch, forward_batch};
@@ -216,8 +216,7 @@ impl PyModel {
     /// `segments` [{name, mass_kg, com_m, inertia_kg_m2, source}], `axes` [{index, joint,
     /// motion, a_m, d_m, mode, master, ratio}]).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let json = serde_json::to_string(&self.model.to_spec()).map_err(rust_error)?;
-        py.import("json")?.call_method1("loads", (json,))
+        json_value(py, &self.model.to_spec())
     }
 
     /// Pickling (for multiprocessing and Dask): the model travels as its TOML text.

@@ -9,11 +9,11 @@ use dh_model::{JointVector, Model, NUM_AXES};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::AnalyzedTrial;
-use spinedyn_io::pelvis_row;
 use spinedyn_backends::Backend;
 use spinedyn_io::atomic::StagedTree;
+use spinedyn_io::pelvis_row;
 
-use crate::arrays::{output, row_major};
+use crate::arrays::{json_value, output, row_major};
 use crate::error::{app_error, lib_error};
 use crate::loads::joint_load_dict;
 
@@ -57,12 +57,6 @@ impl PyAnalyzedTrial {
             &[NUM_AXES],
             rows.iter().flat_map(|v| v.iter().copied()).collect(),
         )
-    }
-
-    /// A serde value as Python objects (through JSON).
-    fn json<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
-        let text = serde_json::to_string(value).map_err(crate::error::rust_error)?;
-        py.import("json")?.call_method1("loads", (text,))
     }
 }
 
@@ -206,20 +200,20 @@ impl PyAnalyzedTrial {
     /// The pairwise agreement of the backends (the CLI's `agreement.json`, as a dict).
     #[getter]
     fn agreement<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Self::json(py, &self.trial.agreement())
+        json_value(py, &self.trial.agreement())
     }
 
     /// The peak table (`peaks.json`): a list of dicts channel, unit, peak, time_s, per_kg.
     #[getter]
     fn peaks<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Self::json(py, &self.trial.peaks())
+        json_value(py, &self.trial.peaks())
     }
 
     /// The trial's `summary.json` as a dict (inputs with SHA-256, fit residuals, frames, static
     /// check, cutoffs, world_from_lab, recovery with a truth, peaks, warnings).
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        Self::json(py, &self.trial.summary())
+        json_value(py, &self.trial.summary())
     }
 
     /// What the readers and the fits accepted but the user should know.
@@ -235,9 +229,7 @@ impl PyAnalyzedTrial {
         py.detach(|| {
             let tree = StagedTree::new(&out).map_err(lib_error)?;
             self.trial.write(&tree).map_err(app_error)?;
-            spinedyn_app::report::stage_report(&tree, &self.model, &out).map_err(app_error)?;
-            tree.commit().map_err(lib_error)?;
-            Ok(())
+            spinedyn_app::report::commit_with_report(tree, &self.model, &out).map_err(app_error)
         })
     }
 

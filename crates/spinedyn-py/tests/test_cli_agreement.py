@@ -6,18 +6,12 @@ import numpy as np
 import pytest
 
 import spinedyn
+from conftest import read_csv
 
 # The bindings and the CLI run the same Rust code on the same doubles (the CSV numbers are
 # written in shortest round-trip form and read back exactly), so they agree to rounding;
 # 1e-12 N m is the issue's bound, far above double rounding of torques of ~100 N m (1e-14).
 TOL_N_M = 1e-12
-
-
-def read_csv(path):
-    """(header, data) of a CSV file with one header line."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
 @pytest.fixture(scope="module")

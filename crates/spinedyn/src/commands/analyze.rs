@@ -46,8 +46,7 @@ fn experiment(model: &Model, dir: &Path, args: &AnalyzeArgs) -> anyhow::Result<E
     bar.finish_and_clear();
     let summary = spinedyn_app::summarize(model, &exp, [0.0, t0.elapsed().as_secs_f64()]);
     spinedyn_app::results::write_results(&tree, &exp, &summary, true)?;
-    spinedyn_app::report::stage_report(&tree, model, &args.out)?;
-    tree.commit()?;
+    spinedyn_app::report::commit_with_report(tree, model, &args.out)?;
     super::emit(&spinedyn_app::summary_table(&summary, &args.out))?;
     Ok(ExitCode::SUCCESS)
 }
@@ -82,8 +81,7 @@ fn single(model: &Model, args: &AnalyzeArgs) -> anyhow::Result<ExitCode> {
     }
     let tree = StagedTree::new(&args.out)?;
     trial.write(&tree)?;
-    spinedyn_app::report::stage_report(&tree, model, &args.out)?;
-    tree.commit()?;
+    spinedyn_app::report::commit_with_report(tree, model, &args.out)?;
     super::emit(&trial.report(model, &args.out))?;
     Ok(ExitCode::SUCCESS)
 }

@@ -12,7 +12,7 @@ use crate::cli::DemoArgs;
 /// Runs `demo`.
 pub fn run(model_file: &super::ModelSource, args: &DemoArgs) -> anyhow::Result<ExitCode> {
     let model = super::load_model(model_file)?;
-    let cfg = super::experiment_config(&args.experiment, &args.pipeline)?;
+    let cfg = super::experiment_config(&args.experiment, super::pipeline_options(&args.pipeline))?;
     let tree = StagedTree::new(&args.out)?;
     let n = (cfg.directions_deg.len() * cfg.trials_per_direction) as u64;
     let t0 = Instant::now();
@@ -27,8 +27,7 @@ pub fn run(model_file: &super::ModelSource, args: &DemoArgs) -> anyhow::Result<E
     let t_an = t0.elapsed().as_secs_f64() - t_sim;
     let summary = spinedyn_app::summarize(&model, &exp, [t_sim, t_an]);
     spinedyn_app::results::write_results(&tree, &exp, &summary, args.per_trial)?;
-    spinedyn_app::report::stage_report(&tree, &model, &args.out)?;
-    tree.commit()?;
+    spinedyn_app::report::commit_with_report(tree, &model, &args.out)?;
     super::emit(&spinedyn_app::summary_table(&summary, &args.out))?;
     Ok(ExitCode::SUCCESS)
 }

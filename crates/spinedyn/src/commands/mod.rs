@@ -106,9 +106,22 @@ pub fn emit(text: &str) -> anyhow::Result<()> {
     }
 }
 
-/// The experiment configuration of the command line (`simulate`, `demo`), checked by
-/// [`spinedyn_app::setup::experiment_config`].
-pub fn experiment_config(e: &ExperimentArgs, p: &PipelineArgs) -> anyhow::Result<ExperimentConfig> {
+/// The pipeline settings of `--ik` and `--cutoff` (`demo`).
+pub fn pipeline_options(p: &PipelineArgs) -> perturbed_sitting::pipeline::PipelineOptions {
+    perturbed_sitting::pipeline::PipelineOptions {
+        exact_ik: p.ik == IkChoice::Exact,
+        cutoff_hz: p.cutoff.0,
+        auto_cutoff: p.cutoff.1,
+        ..Default::default()
+    }
+}
+
+/// The experiment configuration of the command line (`simulate`, `demo`) with the pipeline
+/// settings `pipeline`, checked by [`spinedyn_app::setup::experiment_config`].
+pub fn experiment_config(
+    e: &ExperimentArgs,
+    pipeline: perturbed_sitting::pipeline::PipelineOptions,
+) -> anyhow::Result<ExperimentConfig> {
     let settings = spinedyn_app::setup::ExperimentSettings {
         directions_deg: e.directions.clone(),
         trials: e.trials,
@@ -116,12 +129,7 @@ pub fn experiment_config(e: &ExperimentArgs, p: &PipelineArgs) -> anyhow::Result
         samples: e.samples,
         noise_mm: e.noise_mm,
         platform: e.paradigm == crate::cli::Paradigm::Platform,
-        pipeline: perturbed_sitting::pipeline::PipelineOptions {
-            exact_ik: p.ik == IkChoice::Exact,
-            cutoff_hz: p.cutoff.0,
-            auto_cutoff: p.cutoff.1,
-            ..Default::default()
-        },
+        pipeline,
     };
     Ok(spinedyn_app::setup::experiment_config(&settings)?)
 }

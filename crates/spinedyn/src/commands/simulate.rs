@@ -6,16 +6,13 @@ use std::time::Instant;
 
 use spinedyn_io::atomic::StagedTree;
 
-use crate::cli::{Cutoff, IkChoice, PipelineArgs, SimulateArgs};
+use crate::cli::SimulateArgs;
 
 /// Runs `simulate`.
 pub fn run(model_file: &super::ModelSource, args: &SimulateArgs) -> anyhow::Result<ExitCode> {
     let model = super::load_model(model_file)?;
-    let pipeline = PipelineArgs {
-        ik: IkChoice::Exact,
-        cutoff: Cutoff(None, false),
-    };
-    let cfg = super::experiment_config(&args.experiment, &pipeline)?;
+    let pipeline = spinedyn_app::setup::simulated_pipeline();
+    let cfg = super::experiment_config(&args.experiment, pipeline)?;
     let tree = StagedTree::new(&args.out)?;
     let start = Instant::now();
     let n = (cfg.directions_deg.len() * cfg.trials_per_direction) as u64;
@@ -23,8 +20,7 @@ pub fn run(model_file: &super::ModelSource, args: &SimulateArgs) -> anyhow::Resu
     let sim = perturbed_sitting::experiment::simulate(&model, &cfg, &|| bar.inc(1))?;
     bar.finish_and_clear();
     spinedyn_app::storage::write_simulated(&tree, &model, &sim)?;
-    spinedyn_app::report::stage_report(&tree, &model, &args.out)?;
-    tree.commit()?;
+    spinedyn_app::report::commit_with_report(tree, &model, &args.out)?;
     super::emit(&format!(
         "simulated {} trials ({} samples at {} Hz each) in {:.2} s -> {}\n",
         sim.trials.len(),
