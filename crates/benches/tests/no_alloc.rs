@@ -7,8 +7,7 @@ use dh_model::{ExternalForce, ForwardKinematics, Jacobian, JointMatrix, JointVec
 use nalgebra::Vector3;
 use spinedyn_benches::{bench_model, bench_states};
 
-#[global_allocator]
-static GLOBAL: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
+alloc_counter::install_for_tests!();
 
 use alloc_counter::allocations;
 

@@ -4,8 +4,7 @@
 use dh_model::{InverseDynamics, JointVector, Model, State};
 use nalgebra::Vector3;
 
-#[global_allocator]
-static GLOBAL: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
+alloc_counter::install_for_tests!();
 
 #[test]
 fn exact_and_paper_modes_allocate_nothing_per_call_fixed_or_moving_base() {

@@ -9,8 +9,7 @@ use newton_euler::{
     inverse_dynamics_batch_with_base, inverse_dynamics_with_base,
 };
 
-#[global_allocator]
-static GLOBAL: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
+alloc_counter::install_for_tests!();
 
 #[test]
 fn inverse_dynamics_bias_gravity_and_the_moving_base_allocate_nothing() {

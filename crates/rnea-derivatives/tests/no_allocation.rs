@@ -9,15 +9,7 @@ use dh_model::Model;
 use nalgebra::DMatrix;
 use rnea_derivatives::{RneaDerivatives, Workspace, reduce, rnea_derivatives_with_base};
 
-#[global_allocator]
-static ALLOCATOR: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
-
-#[test]
-fn the_counting_allocator_sees_an_allocation() {
-    // A zero count below means something only if an allocation would have been counted.
-    let n = allocations_during(|| drop(std::hint::black_box(vec![0u8; 16])));
-    assert!(n >= 1, "counted {n} allocations of a Vec");
-}
+alloc_counter::install_for_tests!();
 
 #[test]
 fn derivatives_and_their_reduction_allocate_nothing() {
