@@ -338,8 +338,7 @@ mod tests {
         };
         let fk_jt = |theta: &JointVector, f: &ExternalForce| {
             let fk = ForwardKinematics::new(&model, theta);
-            let w = nalgebra::Vector6::new(f.force_n.x, f.force_n.y, f.force_n.z, 0.0, 0.0, 0.0);
-            fk.point_jacobian(f.segment, &f.point_m).transpose() * w
+            fk.point_jacobian(f.segment, &f.point_m).transpose() * f.wrench()
         };
         let h = 1e-5;
         for &t in &[0.0, 0.3, 0.75, 1.4] {
