@@ -147,7 +147,6 @@ impl Constellation {
         std::array::from_fn(|i| {
             let motion = Motion::of_axis(i);
             match self {
-                Constellation::Paper => paper.axis(i).mode(),
                 Constellation::AllFree => AxisMode::Free,
                 Constellation::FixedCervical if i >= 18 => AxisMode::Fixed,
                 Constellation::PlanarFe if motion != Motion::FE => AxisMode::Fixed,
@@ -354,16 +353,28 @@ impl Model {
 
     /// A copy with other joint modes, validated like a file.
     pub fn with_modes(&self, modes: &[AxisMode; NUM_AXES]) -> Result<Model> {
+        self.with_modes_named_by(modes, self, "<modified modes>")
+    }
+
+    /// A copy with `modes`; a constrained axis keeps the ratio as `names` wrote it (e.g.
+    /// "16/17") where `names` constrains it the same way, else the number. `source` names the
+    /// copy in errors.
+    fn with_modes_named_by(
+        &self,
+        modes: &[AxisMode; NUM_AXES],
+        names: &Model,
+        source: &str,
+    ) -> Result<Model> {
         let mut spec = self.to_spec();
         for (i, (a, m)) in spec.axes.iter_mut().zip(modes).enumerate() {
             a.mode = m.as_str().to_string();
             (a.master, a.ratio) = match *m {
                 AxisMode::Constrained { master, ratio } => {
-                    let text = match self.axes[i].mode {
+                    let text = match names.axes[i].mode {
                         AxisMode::Constrained {
                             master: m0,
                             ratio: r0,
-                        } if m0 == master && r0 == ratio => self.axes[i].ratio_text.clone(),
+                        } if m0 == master && r0 == ratio => names.axes[i].ratio_text.clone(),
                         _ => None,
                     };
                     let r = text.map_or(RatioSpec::Number(ratio), RatioSpec::Text);
@@ -372,7 +383,7 @@ impl Model {
                 _ => (None, None),
             };
         }
-        Model::from_spec(&spec, "<modified modes>")
+        Model::from_spec(&spec, source)
     }
 
     /// A copy with another gravity vector `g` (m/s^2, world axes), validated like a file
@@ -390,18 +401,10 @@ impl Model {
         Model::from_spec(&spec, "<modified gravity>")
     }
 
-    /// A copy with a named constellation.
+    /// A copy with a named constellation, its ratios written as Table 1's fractions.
     pub fn with_constellation(&self, c: Constellation) -> Model {
-        let mut spec = self.to_spec();
-        let paper = paper_model().to_spec();
-        for ((a, m), table_1) in spec.axes.iter_mut().zip(c.modes()).zip(paper.axes) {
-            a.mode = m.as_str().to_string();
-            (a.master, a.ratio) = match m {
-                AxisMode::Constrained { master, .. } => (Some(master as i64 + 1), table_1.ratio),
-                _ => (None, None),
-            };
-        }
-        Model::from_spec(&spec, "<constellation>").expect("named constellations are valid")
+        self.with_modes_named_by(&c.modes(), paper_model(), "<constellation>")
+            .expect("named constellations are valid")
     }
 
     /// Uniform scaling as in Appendix C: every mass and inertia by `mass_inertia_factor`,
