@@ -154,6 +154,35 @@ fn a_base_acceleration_is_the_fixed_model_with_gravity_minus_that_acceleration()
     }
 }
 
+/// A pelvis turned by `spin[0]` (rad) about its z axis, the L5-PV flexion axis (axis 1), with
+/// rate `spin[1]` (rad/s) and acceleration `spin[2]` (rad/s^2), while it translates: then its
+/// acceleration, position and velocity are drawn in that order from `v3(range)` within +-5 m/s^2,
+/// +-1 m and +-2 m/s (world axes). Returned with `state` shifted along axis 1 by the spin
+/// (theta_1 + phi, theta_dot_1 + w, theta_ddot_1 + wd): the input of the fixed-pelvis problem
+/// that the moving one equals under gravity g - a (the first axis of the chain turns about
+/// the same line through the L5-PV centre; Featherstone, RBDA, Sec. 2.9).
+fn flexion_axis_spin(
+    state: &State,
+    spin: [f64; 3],
+    mut v3: impl FnMut(f64) -> Vector3<f64>,
+) -> (BaseMotion, State) {
+    let [phi, w, wd] = spin;
+    let acceleration_m_s2 = v3(5.0);
+    let base = BaseMotion {
+        position_m: v3(1.0),
+        world_from_pelvis: Rotation3::from_axis_angle(&Vector3::z_axis(), phi),
+        velocity_m_s: v3(2.0),
+        acceleration_m_s2,
+        angular_velocity_rad_s: Vector3::z() * w,
+        angular_acceleration_rad_s2: Vector3::z() * wd,
+    };
+    let mut shifted = state.clone();
+    shifted.theta[0] += phi;
+    shifted.theta_dot[0] += w;
+    shifted.theta_ddot[0] += wd;
+    (base, shifted)
+}
+
 #[test]
 fn a_base_spin_about_the_l5_pv_flexion_axis_is_a_shift_of_axis_1() {
     // Axis 1 turns about the pelvis z axis through the L5-PV centre, first in the chain: a
@@ -168,7 +197,7 @@ fn a_base_spin_about_the_l5_pv_flexion_axis_is_a_shift_of_axis_1() {
             let forces = random_loads(&mut rng);
             let spin = [rng.symmetric(2.0), rng.symmetric(8.0), rng.symmetric(80.0)];
             let v3 = |r| Vector3::from_fn(|_, _| rng.symmetric(r));
-            let (base, shifted) = spinedyn_samples::flexion_axis_spin(&state, spin, v3);
+            let (base, shifted) = flexion_axis_spin(&state, spin, v3);
             let model = Model::default_model();
             let heavy = model
                 .with_gravity(model.gravity_m_s2() - base.acceleration_m_s2)

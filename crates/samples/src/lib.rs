@@ -56,35 +56,6 @@ pub fn random_base(mut v3: impl FnMut(f64) -> Vector3<f64>, ranges: [f64; 6]) ->
     }
 }
 
-/// A pelvis turned by `spin[0]` (rad) about its z axis, the L5-PV flexion axis (axis 1), with
-/// rate `spin[1]` (rad/s) and acceleration `spin[2]` (rad/s^2), while it translates: then its
-/// acceleration, position and velocity are drawn in that order from `v3(range)` within +-5 m/s^2,
-/// +-1 m and +-2 m/s (world axes). Returned with `state` shifted along axis 1 by the spin
-/// (theta_1 + phi, theta_dot_1 + w, theta_ddot_1 + wd): the input of the fixed-pelvis problem
-/// that the moving one equals under gravity g - a (the first axis of the chain turns about
-/// the same line through the L5-PV centre; Featherstone, RBDA, Sec. 2.9).
-pub fn flexion_axis_spin(
-    state: &State,
-    spin: [f64; 3],
-    mut v3: impl FnMut(f64) -> Vector3<f64>,
-) -> (BaseMotion, State) {
-    let [phi, w, wd] = spin;
-    let acceleration_m_s2 = v3(5.0);
-    let base = BaseMotion {
-        position_m: v3(1.0),
-        world_from_pelvis: Rotation3::from_axis_angle(&Vector3::z_axis(), phi),
-        velocity_m_s: v3(2.0),
-        acceleration_m_s2,
-        angular_velocity_rad_s: Vector3::z() * w,
-        angular_acceleration_rad_s2: Vector3::z() * wd,
-    };
-    let mut shifted = state.clone();
-    shifted.theta[0] += phi;
-    shifted.theta_dot[0] += w;
-    shifted.theta_ddot[0] += wd;
-    (base, shifted)
-}
-
 /// A push of `force_n` (N, world axes) on the thorax (segment 5) at the conventions' default
 /// point of the perturbation, (0.136, 0, 0) m in TH's frame ("just inferior to the axillae").
 pub fn thorax_push(force_n: Vector3<f64>) -> ExternalForce {
