@@ -116,11 +116,13 @@ fn crba_rows(x: &Inputs, rows: &Rows) {
         "crba forward_dynamics (39 axes)",
         "aba forward_dynamics (39 axes)",
     ] {
+        // Decided once per row, outside the timed call.
+        let is_aba = name.starts_with("aba");
         rows.row(name, |i| {
             let s = black_box(&x.states[i % n]);
             let (q, tau) = ((&s.theta, &s.theta_dot), &x.states[(i + 1) % n].theta_ddot);
             let (f, out) = (&x.forces, &mut qdd);
-            let ok = if name.starts_with("aba") {
+            let ok = if is_aba {
                 aba::forward_dynamics(model, &mut aba_ws, q.0, q.1, tau, f, out).is_ok()
             } else {
                 crba::forward_dynamics(model, &mut ws, q.0, q.1, tau, f, out).is_ok()

@@ -1,11 +1,11 @@
-//! Calls one row's function a fixed number of times on the 64 benchmark states, for an
-//! instruction-counting profiler (callgrind's counts are repeatable on a loaded machine, the
-//! wall clock is not):
+//! Calls one row's function a fixed number of times on the 64 benchmark states, for a
+//! sampling profiler, as the profiles of `spinedyn_benches::profile_notes` were taken:
 //!
 //! ```sh
-//! valgrind --tool=callgrind --callgrind-out-file=/tmp/cg.out \
-//!     target/release/examples/count_calls ROW CALLS
+//! perf record -e cpu-clock -- target/release/examples/count_calls ROW CALLS
 //! ```
+//!
+//! (not callgrind: the notes say why).
 //!
 //! ROW: `ne`, `ne-batch` (CALLS batches of 64 samples), `rnea-derivatives`, `aba`, `crba-fd`
 //! or `trial-500`. Run it at two call counts: the difference of the totals over the difference
@@ -69,10 +69,11 @@ fn main() {
         }
         "aba" | "crba-fd" => {
             let (mut aw, mut cw) = (aba::Workspace::new(&model), crba::Workspace::new(&model));
+            let is_aba = row == "aba";
             for i in 0..calls {
                 let s = black_box(&states[i % n]);
                 let q = (&s.theta, &s.theta_dot, &rhs[i % n]);
-                let ok = if row == "aba" {
+                let ok = if is_aba {
                     aba::forward_dynamics(&model, &mut aw, q.0, q.1, q.2, &[], &mut tau).is_ok()
                 } else {
                     crba::forward_dynamics(&model, &mut cw, q.0, q.1, q.2, &[], &mut tau).is_ok()

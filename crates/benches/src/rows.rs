@@ -351,10 +351,12 @@ fn other_rows(model: &Model, states: &[State], row: &mut RowSink<'_>) {
     }
     let mut aw = aba::Workspace::new(model);
     for name in ["crba-fd", "aba"] {
+        // Decided once per row, outside the timed call.
+        let is_aba = name == "aba";
         let t = time_per_call(|i| {
             let s = black_box(&states[i % n]);
             let (q, t) = ((&s.theta, &s.theta_dot), &rhs[i % n]);
-            let ok = if name == "aba" {
+            let ok = if is_aba {
                 aba::forward_dynamics(model, &mut aw, q.0, q.1, t, &[], &mut tau).is_ok()
             } else {
                 crba::forward_dynamics(model, &mut cw, q.0, q.1, t, &[], &mut tau).is_ok()
@@ -382,9 +384,10 @@ fn other_rows(model: &Model, states: &[State], row: &mut RowSink<'_>) {
         "crba-fd (paper constellation, 6 DOF)",
         "aba (paper constellation, 6 DOF)",
     ] {
+        let is_aba = name.starts_with("aba");
         let t = time_per_call(|i| {
             let ((q, qd), t) = (black_box(&dofs[i % n]), &rhs[i % n]);
-            let ok = if name.starts_with("aba") {
+            let ok = if is_aba {
                 aba::constrained_forward_dynamics(&paper, &mut pa, q, qd, t, &[], &mut acc).is_ok()
             } else {
                 crba::constrained_forward_dynamics(&paper, &mut pc, q, qd, t, &[], &mut acc).is_ok()
