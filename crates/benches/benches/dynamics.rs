@@ -11,7 +11,9 @@ use dh_model::{
 };
 use nalgebra::{Rotation3, Vector3};
 use perturbed_sitting::experiment::{ExperimentConfig, run};
-use spinedyn_benches::rows::{THROUGHPUT_SAMPLES, TrialFixture, ne_batch_parallel, vertex_point};
+use spinedyn_benches::rows::{
+    THROUGHPUT_SAMPLES, TrialFixture, ne_batch_parallel, pool_of, throughput_states, vertex_point,
+};
 use spinedyn_benches::{bench_model, bench_states};
 
 const N: usize = 64;
@@ -23,14 +25,6 @@ fn cycle<'a>(states: &'a [State]) -> impl FnMut() -> &'a State {
         i = (i + 1) % states.len();
         &states[i]
     }
-}
-
-/// A rayon pool of `threads` threads.
-fn pool_of(threads: usize) -> rayon::ThreadPool {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("thread pool")
 }
 
 /// Benches `f(theta, theta_dot)` of the next state as `name` in group `g`.
@@ -245,9 +239,7 @@ fn derivatives(c: &mut Criterion, model: &Model, states: &[State]) {
     let mut g = c.benchmark_group("ne_batch_100k");
     g.sample_size(10);
     g.throughput(Throughput::Elements(THROUGHPUT_SAMPLES as u64));
-    let many: Vec<State> = (0..THROUGHPUT_SAMPLES)
-        .map(|k| states[k % states.len()].clone())
-        .collect();
+    let many = throughput_states(states);
     let mut taus = vec![JointVector::zeros(); many.len()];
     for threads in [1, 2] {
         let pool = pool_of(threads);

@@ -194,20 +194,14 @@ fn derivative_rows(x: &Inputs, rows: &Rows) {
 /// The rows of the issue-17 table that are not one function: batched NE over 100,000 samples
 /// on one thread and on every core (per sample), and one whole 500-sample trial.
 fn throughput_rows(x: &Inputs, rows: &Rows) {
-    use spinedyn_benches::rows::{THROUGHPUT_SAMPLES, TrialFixture, ne_batch_parallel};
-    let n = x.states.len();
-    let many: Vec<State> = (0..THROUGHPUT_SAMPLES)
-        .map(|k| x.states[k % n].clone())
-        .collect();
+    use spinedyn_benches::rows::{TrialFixture, ne_batch_parallel, pool_of, throughput_states};
+    let many = throughput_states(&x.states);
     let mut taus = vec![JointVector::zeros(); many.len()];
     for (name, threads) in [
         ("ne-batch 100k, 1 thread (per call)", 1),
         ("ne-batch 100k, all cores (per call)", 0),
     ] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a pool");
+        let pool = pool_of(threads);
         rows.row(name, |_| {
             pool.install(|| ne_batch_parallel(&x.model, black_box(&many), &mut taus));
         });

@@ -240,6 +240,21 @@ pub const THROUGHPUT_SAMPLES: usize = 100_000;
 /// `BatchWorkspace` is negligible, small enough for about 50 tasks per 100,000 samples.
 const PARALLEL_CHUNK: usize = 2048;
 
+/// The [`THROUGHPUT_SAMPLES`] states of the throughput rows: `states` repeated.
+pub fn throughput_states(states: &[State]) -> Vec<State> {
+    (0..THROUGHPUT_SAMPLES)
+        .map(|k| states[k % states.len()].clone())
+        .collect()
+}
+
+/// A rayon pool of `threads` threads (0: one per core) for the throughput rows.
+pub fn pool_of(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool")
+}
+
 /// Batched NE over `states` on the current rayon pool, one `BatchWorkspace` per task.
 pub fn ne_batch_parallel(model: &Model, states: &[State], taus: &mut [JointVector]) {
     use rayon::prelude::*;
@@ -267,9 +282,7 @@ fn derivative_rows(model: &Model, states: &[State], row: &mut RowSink<'_>) {
             black_box((&r, &d.dtau_dtheta));
         }),
     );
-    let many: Vec<State> = (0..THROUGHPUT_SAMPLES)
-        .map(|k| states[k % n].clone())
-        .collect();
+    let many = throughput_states(states);
     let mut taus = vec![JointVector::zeros(); many.len()];
     let per_sample = |t: crate::Timing| crate::Timing {
         min_us: t.min_us / THROUGHPUT_SAMPLES as f64,
@@ -279,10 +292,7 @@ fn derivative_rows(model: &Model, states: &[State], row: &mut RowSink<'_>) {
         ("ne-batch 100k, 1 thread (per sample)", 1),
         ("ne-batch 100k, all cores (per sample)", 0),
     ] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a thread pool");
+        let pool = pool_of(threads);
         let t = time_per_call(|_| {
             pool.install(|| ne_batch_parallel(model, black_box(&many), &mut taus));
             black_box(&taus);
