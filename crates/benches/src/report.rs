@@ -222,10 +222,12 @@ fn comparison(w: &mut String, rust: &Results, pin: &Results, mj: &Results) {
             (Some(r), Some(p)) => format!("{:.2}", r.min_us / p.min_us),
             _ => "-".into(),
         };
-        let target = c.target.map_or(String::new(), |t| match (r, p) {
-            (Some(r), Some(p)) => format!("<= {t} {}", met_or_missed(r.min_us / p.min_us <= t)),
-            _ => format!("<= {t} (not measured)"),
-        });
+        let target = c
+            .target
+            .map_or(String::new(), |t| match target_met(c.rust, rust, pin) {
+                Some(met) => format!("<= {t} {}", met_or_missed(met)),
+                None => format!("<= {t} (not measured)"),
+            });
         let _ = writeln!(
             w,
             "| {} | `{}` | {} | {} | {} | {} | {} | {} | {} |",
@@ -266,28 +268,24 @@ fn headlines(w: &mut String, rust: &Results) {
         let r = lag.min_us / ne.min_us;
         let _ = writeln!(
             w,
-            "\nLagrange exact / Newton-Euler: {r:.2} (target <= 20, {}; the paper's Lagrangian took 11.5 x its Newton-Euler).",
-            if r <= 20.0 { "met" } else { "MISSED" }
+            "\nLagrange exact / Newton-Euler: {r:.2} (target <= {MAX_LAGRANGE_OVER_NE}, {}; the paper's Lagrangian took 11.5 x its Newton-Euler).",
+            met_or_missed(r <= MAX_LAGRANGE_OVER_NE)
         );
     }
-    let (one, all) = (
-        rust.row("ne-batch 100k, 1 thread (per sample)"),
-        rust.row("ne-batch 100k, all cores (per sample)"),
-    );
-    if let (Some(one), Some(all)) = (one, all) {
-        let s = one.min_us / all.min_us;
+    if let Some(s) = batch_speed_up(rust) {
         let _ = writeln!(
             w,
-            "\nBatched NE over 100,000 samples, all cores / one core: {s:.2}x speed-up (target >= 1.8x on 2 cores, {}).",
+            "\nBatched NE over 100,000 samples, all cores / one core: {s:.2}x speed-up (target >= {MIN_SPEED_UP}x on 2 cores, {}).",
             met_or_missed(s >= MIN_SPEED_UP)
         );
     }
     if let Some(t) = rust.row("trial-500 (markers to all backends)") {
         let _ = writeln!(
             w,
-            "\nOne whole 500-sample trial on one thread (markers -> rigid fits, calibration, inverse kinematics, filtering, differentiation -> NE with joint loads, Lagrange paper mode with energies, Lagrange exact, CRBA): {:.2} ms minimum, {:.2} ms median (target <= 4 ms, {}).",
+            "\nOne whole 500-sample trial on one thread (markers -> rigid fits, calibration, inverse kinematics, filtering, differentiation -> NE with joint loads, Lagrange paper mode with energies, Lagrange exact, CRBA): {:.2} ms minimum, {:.2} ms median (target <= {} ms, {}).",
             t.min_us * 1e-3,
             t.median_us * 1e-3,
+            MAX_TRIAL_US * 1e-3,
             met_or_missed(t.min_us <= MAX_TRIAL_US)
         );
     }
@@ -299,6 +297,16 @@ fn headlines(w: &mut String, rust: &Results) {
 
 /// Issue 17's speed-up of all cores over one core on 100,000 samples.
 const MIN_SPEED_UP: f64 = 1.8;
+/// The bound on Lagrange exact over Newton-Euler (the paper's Lagrangian took 11.5 x).
+const MAX_LAGRANGE_OVER_NE: f64 = 20.0;
+
+/// The 100,000-sample NE batch's speed-up of all cores over one core; None when the run lacks
+/// either row.
+fn batch_speed_up(rust: &Results) -> Option<f64> {
+    let one = rust.row("ne-batch 100k, 1 thread (per sample)")?;
+    let all = rust.row("ne-batch 100k, all cores (per sample)")?;
+    Some(one.min_us / all.min_us)
+}
 /// Issue 17's bound on one whole 500-sample trial (us).
 const MAX_TRIAL_US: f64 = 4000.0;
 
@@ -309,11 +317,7 @@ fn met_or_missed(met: bool) -> &'static str {
 /// Whether the run meets the issue-17 target of `row`; None when the run lacks its rows.
 fn target_met(row: &str, rust: &Results, pin: &Results) -> Option<bool> {
     match row {
-        "ne-batch 100k" => {
-            let one = rust.row("ne-batch 100k, 1 thread (per sample)")?;
-            let all = rust.row("ne-batch 100k, all cores (per sample)")?;
-            Some(one.min_us / all.min_us >= MIN_SPEED_UP)
-        }
+        "ne-batch 100k" => Some(batch_speed_up(rust)? >= MIN_SPEED_UP),
         "trial-500 (markers to all backends)" => Some(rust.row(row)?.min_us <= MAX_TRIAL_US),
         _ => {
             let c = COMPARISONS.iter().find(|c| c.rust == row)?;
