@@ -161,7 +161,8 @@ fn a_writer_refuses_a_non_finite_value_naming_sample_time_and_column() {
         (2, 3, "0.01", 4, "tau3")
     );
     let mut out = Vec::new();
-    let e = write_row(&mut out, f64::INFINITY, [1.0]).unwrap_err();
+    let mut t = TableWriter::new(&mut out, vec!["time".into(), "x".into()]).unwrap();
+    let e = t.row(f64::INFINITY, [1.0]).unwrap_err();
     assert!(e.to_string().contains("column 1"), "{e}");
 }
 

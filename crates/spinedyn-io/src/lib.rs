@@ -41,8 +41,7 @@ pub use table::{
 pub use time::TimeColumn;
 pub use write::{
     JointLoadRow, NonFiniteOutput, Num, TableWriter, joint_load_header, kinematics_header,
-    write_energies, write_header, write_joint_loads, write_kinematics, write_row, write_torques,
-    write_vectors,
+    write_energies, write_joint_loads, write_kinematics, write_torques, write_vectors,
 };
 
 #[cfg(test)]

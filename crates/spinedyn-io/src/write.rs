@@ -37,7 +37,7 @@ impl fmt::Display for Num {
     "sample {sample} (line {line}, time {time} s), column {column} `{column_name}`: value {value} is not finite, so no output is written"
 )]
 pub struct NonFiniteOutput {
-    /// One-based data row (0 where the writer does not count rows: [`write_row`]).
+    /// One-based data row.
     pub sample: usize,
     /// The line it would have had (the header is line 1).
     pub line: usize,
@@ -52,21 +52,12 @@ pub struct NonFiniteOutput {
 }
 
 /// Writes one line: the header cells joined by commas.
-pub fn write_header(w: &mut dyn Write, header: &[String]) -> io::Result<()> {
+fn write_header(w: &mut dyn Write, header: &[String]) -> io::Result<()> {
     writeln!(w, "{}", header.join(","))
 }
 
-/// Writes one data line: the time, then the values; a non-finite number is refused with
-/// [`NonFiniteOutput`] (sample 0, no column name: [`TableWriter`] names both).
-pub fn write_row(
-    w: &mut dyn Write,
-    time_s: f64,
-    values: impl IntoIterator<Item = f64>,
-) -> io::Result<()> {
-    write_checked(w, 0, &[], time_s, values)
-}
-
-/// One data line of sample `sample` (one-based, 0 unknown) under `header` (empty: unknown).
+/// One data line of sample `sample` (one-based) under `header`: the time, then the values;
+/// a non-finite number is refused with [`NonFiniteOutput`].
 fn write_checked(
     w: &mut dyn Write,
     sample: usize,
