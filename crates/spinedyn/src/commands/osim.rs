@@ -66,20 +66,9 @@ struct TrialFiles {
     pelvis: Option<PathBuf>,
 }
 
-/// The trial's input files; `--pelvis` overrides a trial folder's `pelvis.csv`.
+/// The kinematics, force and pelvis files of `--trial DIR` or `--kinematics` / `--force`;
+/// `--pelvis` overrides a trial folder's `pelvis.csv`.
 fn trial_files(args: &MotArgs) -> anyhow::Result<TrialFiles> {
-    let (kinematics, force, pelvis) = kinematics_and_force(args)?;
-    Ok(TrialFiles {
-        kinematics,
-        force,
-        pelvis: args.pelvis.clone().or(pelvis),
-    })
-}
-
-/// The kinematics, force and pelvis files of `--trial DIR` or `--kinematics` / `--force`.
-fn kinematics_and_force(
-    args: &MotArgs,
-) -> anyhow::Result<(PathBuf, Option<PathBuf>, Option<PathBuf>)> {
     match (&args.trial, &args.kinematics) {
         (Some(dir), _) => {
             if !dir.is_dir() {
@@ -95,11 +84,18 @@ fn kinematics_and_force(
                     dir.display()
                 );
             }
-            let f = dir.join("force.csv");
-            let p = dir.join("pelvis.csv");
-            Ok((k, f.is_file().then_some(f), p.is_file().then_some(p)))
+            let (f, p) = (dir.join("force.csv"), dir.join("pelvis.csv"));
+            Ok(TrialFiles {
+                kinematics: k,
+                force: f.is_file().then_some(f),
+                pelvis: args.pelvis.clone().or(p.is_file().then_some(p)),
+            })
         }
-        (None, Some(k)) => Ok((k.clone(), args.force.clone(), None)),
+        (None, Some(k)) => Ok(TrialFiles {
+            kinematics: k.clone(),
+            force: args.force.clone(),
+            pelvis: args.pelvis.clone(),
+        }),
         (None, None) => bail!("give --trial DIR or --kinematics K.csv"),
     }
 }
@@ -107,9 +103,8 @@ fn kinematics_and_force(
 /// Runs `export mot`.
 fn run_mot(model: &Model, args: &MotArgs) -> anyhow::Result<()> {
     let files = trial_files(args)?;
-    let (kin_path, force_path) = (&files.kinematics, files.force.as_deref());
-    let kinematics = csvio::read_kinematics(kin_path, model)?;
-    let loads = match force_path {
+    let kinematics = csvio::read_kinematics(&files.kinematics, model)?;
+    let loads = match files.force.as_deref() {
         Some(p) => Some(read_loads(p, &kinematics, args.force_point)?),
         None => None,
     };
