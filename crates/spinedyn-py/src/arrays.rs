@@ -44,17 +44,28 @@ impl<T> Stack<T> {
         other: &Stack<U>,
         other_name: &str,
     ) -> PyResult<()> {
-        if self.single != other.single || self.len() != other.len() {
-            return Err(fail(format!(
-                "{other_name} must have the shape of {name}: {} {}, got {} {}",
-                form(self.single),
-                self.len(),
-                form(other.single),
-                other.len()
-            )));
-        }
-        Ok(())
+        check_form(name, self.single, self.len(), other, other_name)
     }
+}
+
+/// Fails unless `other` has the form `single` (single / batch) and `len` items of the
+/// argument `name`.
+pub fn check_form<U>(
+    name: &str,
+    single: bool,
+    len: usize,
+    other: &Stack<U>,
+    other_name: &str,
+) -> PyResult<()> {
+    if single != other.single || len != other.len() {
+        return Err(fail(format!(
+            "{other_name} must have the shape of {name}: {} {len}, got {} {}",
+            form(single),
+            form(other.single),
+            other.len()
+        )));
+    }
+    Ok(())
 }
 
 fn form(single: bool) -> &'static str {

@@ -13,7 +13,8 @@ use spinedyn_backends::Trial;
 use spinedyn_io::JointLoadRow;
 
 use crate::arrays::{
-    ArrayIn, Stack, joint_output, joint_vectors, json_value, output, read_flat, row_major, vector3,
+    ArrayIn, Stack, check_form, joint_output, joint_vectors, json_value, output, read_flat,
+    row_major, vector3,
 };
 use crate::backend::{parse, torques};
 use crate::derivatives::{derivative_batch, forward_batch};
@@ -423,8 +424,7 @@ impl PyModel {
         let args = CallArgs::new(&forces, &force_segment, &force_point, None, None);
         let (states, single) = batch_inputs(&theta, &theta_dot, None, args)?;
         let torque = joint_vectors("tau", &tau)?;
-        let th = joint_vectors("theta", &theta)?;
-        th.check_same_form("theta", &torque, "tau")?;
+        check_form("theta", single, states.len(), &torque, "tau")?;
         let model = &*self.model;
         let qdd = py
             .detach(|| forward_batch(model, &states, &torque.items))

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use dh_model::{JointVector, Model, NUM_AXES};
+use dh_model::{JointVector, Model};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::AnalyzedTrial;
@@ -13,7 +13,7 @@ use spinedyn_backends::Backend;
 use spinedyn_io::atomic::StagedTree;
 use spinedyn_io::pelvis_row;
 
-use crate::arrays::{json_value, output, row_major};
+use crate::arrays::{joint_output, json_value, output, row_major};
 use crate::error::{app_error, lib_error};
 use crate::loads::joint_load_dict;
 
@@ -51,12 +51,7 @@ impl PyAnalyzedTrial {
         field: fn(&dh_model::State) -> JointVector,
     ) -> Bound<'py, PyAny> {
         let rows: Vec<JointVector> = self.trial.kinematics.states.iter().map(field).collect();
-        output(
-            py,
-            false,
-            &[NUM_AXES],
-            rows.iter().flat_map(|v| v.iter().copied()).collect(),
-        )
+        joint_output(py, false, &rows)
     }
 }
 
