@@ -13,6 +13,7 @@ use analyses::Backend;
 use analyses::grid::DofGrid;
 use analyses::monte_carlo::FactorDistribution;
 use analyses::singularity::{RowScaling, SingularityOptions};
+use analyses::{MonteCarloOptions, SensitivityOptions};
 
 use crate::error::{AppError, Result};
 
@@ -107,6 +108,38 @@ pub fn simulated_pipeline() -> PipelineOptions {
         auto_cutoff: false,
         ..PipelineOptions::default()
     }
+}
+
+/// Appendix C's settings as `sensitivity --backend --seed --monte-carlo --distribution`
+/// (Python `backends=`, `seed=`, `monte_carlo=`, `distribution=`) give them, all checked
+/// before any analysis runs: Table 3's options, and the Monte Carlo study's when
+/// `monte_carlo` names a number of sets.
+///
+/// # Errors
+/// [`AppError::Mismatch`] for an unknown backend or distribution; the Monte Carlo count's own
+/// bound ([`analyses::monte_carlo::check_sample_count`]).
+pub fn sensitivity_options(
+    backends: &[String],
+    seed: u64,
+    monte_carlo: Option<usize>,
+    distribution: &str,
+) -> Result<(SensitivityOptions, Option<MonteCarloOptions>)> {
+    let distribution = parse_distribution(distribution)?;
+    if let Some(n) = monte_carlo {
+        analyses::monte_carlo::check_sample_count(n)?;
+    }
+    let table3 = SensitivityOptions {
+        backends: per_sample_backends(backends)?,
+        seed,
+        ..SensitivityOptions::default()
+    };
+    let mc = monte_carlo.map(|samples| MonteCarloOptions {
+        samples,
+        seed,
+        distribution,
+        ..MonteCarloOptions::default()
+    });
+    Ok((table3, mc))
 }
 
 /// Appendix B's options as `singularity --tolerance --scaled` (Python `tolerance=`, `scaled=`)

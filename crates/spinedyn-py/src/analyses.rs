@@ -7,12 +7,11 @@
 use std::path::PathBuf;
 
 use analyses::grid::wide_region_grid;
-use analyses::{MonteCarloOptions, SensitivityOptions, analyze_grid, analyze_samples};
+use analyses::{analyze_grid, analyze_samples};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use spinedyn_app::setup::{
-    WIDE_REGION_DEG, dof_samples, observed_region_grid, parse_distribution, per_sample_backends,
-    singularity_options,
+    WIDE_REGION_DEG, dof_samples, observed_region_grid, sensitivity_options, singularity_options,
 };
 use spinedyn_app::{TrialFiles, analysis_trials};
 
@@ -103,15 +102,8 @@ pub fn sensitivity<'py>(
     body_mass_kg: Option<f64>,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let model = subject_model_arg(model, height_m, body_mass_kg)?;
-    let dist = parse_distribution(distribution).map_err(app_error)?;
-    if let Some(n) = monte_carlo {
-        analyses::monte_carlo::check_sample_count(n).map_err(lib_error)?;
-    }
-    let opts = SensitivityOptions {
-        backends: per_sample_backends(&backends).map_err(app_error)?,
-        seed,
-        ..SensitivityOptions::default()
-    };
+    let (opts, mc_opts) =
+        sensitivity_options(&backends, seed, monte_carlo, distribution).map_err(app_error)?;
     let files = TrialFiles {
         kinematics,
         force: forces,
@@ -122,16 +114,9 @@ pub fn sensitivity<'py>(
         let mut out = Vec::new();
         for (name, trial) in &trials {
             let table3 = analyses::table3_analysis(&model, trial, &opts).map_err(lib_error)?;
-            let mc = monte_carlo
-                .map(|samples| {
-                    let o = MonteCarloOptions {
-                        samples,
-                        seed,
-                        distribution: dist,
-                        ..MonteCarloOptions::default()
-                    };
-                    analyses::monte_carlo(&model, trial, &o)
-                })
+            let mc = mc_opts
+                .as_ref()
+                .map(|o| analyses::monte_carlo(&model, trial, o))
                 .transpose()
                 .map_err(lib_error)?;
             out.push((name.clone(), table3, mc));

@@ -4,9 +4,7 @@
 
 use std::process::ExitCode;
 
-use analyses::{
-    MonteCarloOptions, Progress, SensitivityOptions, bundle, monte_carlo, table3_analysis,
-};
+use analyses::{MonteCarloOptions, Progress, bundle, monte_carlo, table3_analysis};
 
 use crate::cli::SensitivityArgs;
 use spinedyn_io::atomic::StagedTree;
@@ -14,16 +12,13 @@ use spinedyn_io::atomic::StagedTree;
 /// Runs `sensitivity`.
 pub fn run(model_file: &super::ModelSource, args: &SensitivityArgs) -> anyhow::Result<ExitCode> {
     let model = super::load_model(model_file)?;
-    let dist = spinedyn_app::setup::parse_distribution(&args.distribution)?;
-    if let Some(n) = args.monte_carlo {
-        // Refused before the Table 3 analysis runs, not after it.
-        analyses::monte_carlo::check_sample_count(n)?;
-    }
-    let opts = SensitivityOptions {
-        backends: spinedyn_app::setup::per_sample_backends(&args.backend)?,
-        seed: args.seed,
-        ..SensitivityOptions::default()
-    };
+    // Every setting is refused before the Table 3 analysis runs, not after it.
+    let (opts, mc_opts) = spinedyn_app::setup::sensitivity_options(
+        &args.backend,
+        args.seed,
+        args.monte_carlo,
+        &args.distribution,
+    )?;
     let trials = spinedyn_app::analysis_trials(&model, &args.source.files(), &[315.0])?;
     let tree = StagedTree::new(&args.out)?;
     let mut text = String::new();
@@ -36,20 +31,15 @@ pub fn run(model_file: &super::ModelSource, args: &SensitivityArgs) -> anyhow::R
             k + 1,
             analyses::output::table3_text(&report)
         );
-        if let Some(n) = args.monte_carlo {
+        if let Some(o) = &mc_opts {
+            let n = o.samples;
             let bar = crate::progress::bar(n as u64, "monte carlo", "sets", args.quiet);
             let b = bar.clone();
-            let mc = monte_carlo(
-                &model,
-                trial,
-                &MonteCarloOptions {
-                    samples: n,
-                    seed: args.seed,
-                    distribution: dist,
-                    progress: Progress::new(move |k| b.inc(k)),
-                    ..MonteCarloOptions::default()
-                },
-            )?;
+            let o = MonteCarloOptions {
+                progress: Progress::new(move |k| b.inc(k)),
+                ..o.clone()
+            };
+            let mc = monte_carlo(&model, trial, &o)?;
             bar.finish_and_clear();
             bundle::write_monte_carlo(&dir, &mc)?;
             text += &format!(
