@@ -230,7 +230,7 @@ pub fn check_directions(directions_deg: &[f64]) -> Result<(), ExperimentError> {
 pub fn panel_map(panels: &[Panel]) -> PanelMap {
     let names = |i: usize| panels[i].names.clone();
     let pv = &panels[0].local_m;
-    let centroid = pv.iter().sum::<Vector3<f64>>() / pv.len().max(1) as f64;
+    let centroid = crate::static_pose::centroid(pv);
     PanelMap {
         pv: names(0),
         th: names(1),

@@ -11,7 +11,9 @@ use spinedyn_backends::{Backend, Runs, Trial};
 
 use crate::markers::{Body, MarkerData};
 use crate::panel_track::{PanelTrack, track};
-use crate::static_pose::{IliacSpines, StaticCheck, check_static, l5pv_centre_lab, reference};
+use crate::static_pose::{
+    IliacSpines, StaticCheck, centroid, check_static, l5pv_centre_lab, reference,
+};
 
 /// Which markers form each panel, and how the lab frame sits in the model's world frame.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -320,7 +322,7 @@ pub fn iliac_spines(
     let rp = reference(stat.data, &p, stat.name)?;
     Ok(IliacSpines {
         asis_left_right: [ra[0], ra[1]],
-        mid_psis: rp.iter().sum::<Vector3<f64>>() / rp.len() as f64,
+        mid_psis: centroid(&rp),
     })
 }
 
@@ -334,8 +336,7 @@ fn l5pv_centre(
     w: &Matrix3<f64>,
 ) -> Result<Vector3<f64>, PipelineError> {
     if let (None, Some(offset)) = (&map.asis, map.l5pv_offset_m) {
-        let centroid = pv_refs.iter().sum::<Vector3<f64>>() / pv_refs.len().max(1) as f64;
-        return Ok(centroid + w.transpose() * Vector3::from(offset));
+        return Ok(centroid(pv_refs) + w.transpose() * Vector3::from(offset));
     }
     let spines = iliac_spines(stat, map, "--pelvis moving")?;
     Ok(l5pv_centre_lab(&spines, map.l5pv_offset_m, w))

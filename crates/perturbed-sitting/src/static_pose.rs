@@ -26,6 +26,11 @@ pub const MAX_STATIC_ROTATION_DEG: f64 = 2.0;
 /// by a few mm on the skin (soft-tissue artefact); more means the panel deforms.
 pub const MAX_STATIC_DEFORMATION_MM: f64 = 5.0;
 
+/// The centroid of `points` (m, any frame); zero for none.
+pub fn centroid(points: &[Vector3<f64>]) -> Vector3<f64> {
+    points.iter().sum::<Vector3<f64>>() / points.len().max(1) as f64
+}
+
 /// Reference positions of a panel's markers: their mean over the static frames (lab frame).
 pub fn reference(
     static_data: &MarkerData,

@@ -184,7 +184,7 @@ pub fn static_up(stat: Named, map: &PanelMap) -> Result<Vector3<f64>> {
     let centroid = |names: &[String]| -> Result<Vector3<f64>> {
         let idx: Vec<usize> = names.iter().filter_map(|n| stat.data.index(n)).collect();
         let refs = perturbed_sitting::static_pose::reference(stat.data, &idx, stat.name)?;
-        Ok(refs.iter().sum::<Vector3<f64>>() / refs.len().max(1) as f64)
+        Ok(perturbed_sitting::static_pose::centroid(&refs))
     };
     let trunk = centroid(&map.th)? - centroid(&map.pv)?;
     let k = trunk.iamax();
@@ -282,7 +282,7 @@ fn thorax_forward(stat: Named, map: &PanelMap, panels: &str) -> Result<Vector3<f
             })
             .collect::<Result<Vec<usize>>>()?;
         let refs = perturbed_sitting::static_pose::reference(stat.data, &idx, stat.name)?;
-        Ok(refs.iter().sum::<Vector3<f64>>() / refs.len().max(1) as f64)
+        Ok(perturbed_sitting::static_pose::centroid(&refs))
     };
     if front.is_empty() || back.is_empty() {
         return Err(AppError::Mismatch(format!(
