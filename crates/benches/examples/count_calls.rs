@@ -13,7 +13,7 @@
 
 use std::hint::black_box;
 
-use dh_model::{ExternalForce, JointVector};
+use dh_model::{ExternalForce, JointVector, Model, State};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -67,20 +67,7 @@ fn main() {
                 black_box((&r, &d.dtau_dtheta));
             }
         }
-        "aba" | "crba-fd" => {
-            let (mut aw, mut cw) = (aba::Workspace::new(&model), crba::Workspace::new(&model));
-            let is_aba = row == "aba";
-            for i in 0..calls {
-                let s = black_box(&states[i % n]);
-                let q = (&s.theta, &s.theta_dot, &rhs[i % n]);
-                let ok = if is_aba {
-                    aba::forward_dynamics(&model, &mut aw, q.0, q.1, q.2, &[], &mut tau).is_ok()
-                } else {
-                    crba::forward_dynamics(&model, &mut cw, q.0, q.1, q.2, &[], &mut tau).is_ok()
-                };
-                black_box((ok, &tau));
-            }
-        }
+        "aba" | "crba-fd" => forward_dynamics_calls(&model, &states, &rhs, calls, row == "aba"),
         "trial-500" => {
             let trial = spinedyn_benches::rows::TrialFixture::new();
             for _ in 0..calls {
@@ -95,4 +82,27 @@ fn main() {
         }
     }
     black_box(&tau);
+}
+
+/// `calls` forward dynamics (aba's when `use_aba`, else crba's) of the states under the torques
+/// `rhs` that hold them (Newton-Euler of each state).
+fn forward_dynamics_calls(
+    model: &Model,
+    states: &[State],
+    rhs: &[JointVector],
+    calls: usize,
+    use_aba: bool,
+) {
+    let (mut aw, mut cw) = (aba::Workspace::new(model), crba::Workspace::new(model));
+    let (n, mut tau) = (states.len(), JointVector::zeros());
+    for i in 0..calls {
+        let s = black_box(&states[i % n]);
+        let q = (&s.theta, &s.theta_dot, &rhs[i % n]);
+        let ok = if use_aba {
+            aba::forward_dynamics(model, &mut aw, q.0, q.1, q.2, &[], &mut tau).is_ok()
+        } else {
+            crba::forward_dynamics(model, &mut cw, q.0, q.1, q.2, &[], &mut tau).is_ok()
+        };
+        black_box((ok, &tau));
+    }
 }
